@@ -1,0 +1,89 @@
+// Engine benchmarks (issue targets in docs/performance.md):
+//   build/release/bench/bench_engine --benchmark_min_time=0.5
+#include "dynamics.hpp"
+#include "newton_euler.hpp"
+#include "solver.hpp"
+#include "sweep_runner.hpp"
+
+#include <benchmark/benchmark.h>
+
+using namespace bopbop;
+
+namespace {
+
+const Robot& robot() {
+  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
+  return r;
+}
+
+VecN some_state(double scale) {
+  VecN v;
+  for (int i = 0; i < kDof; ++i) v[i] = scale * std::sin(1.7 * i + 0.3);
+  v[floor_roll] = v[floor_pitch] = 0.0;
+  return v;
+}
+
+// One right-hand side of the semi-inverse system: leg motion, frames, accelerations, equation 10.
+void BM_SemiInverseRhs(benchmark::State& state) {
+  const GaitParameters gait;
+  const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+  TrunkSystem system(robot().model.support_tree(Side::right), legs, gait.zmp_schedule);
+  Vec2 qx(0.1, -0.05), qxd(0.2, 0.3), qxdd;
+  double t = 0.0;
+  for (auto _ : state) {
+    t = t > 0.7 ? 0.0 : t + 1e-3;
+    benchmark::DoNotOptimize(system(t, qx, qxd, qxdd));
+    benchmark::DoNotOptimize(qxdd);
+  }
+}
+BENCHMARK(BM_SemiInverseRhs);
+
+void BM_PaperHandh(benchmark::State& state) {
+  const SupportTree& tree = robot().model.support_tree(Side::right);
+  PaperDynamics out;
+  const VecN q = some_state(0.4), qd = some_state(1.5);
+  for (auto _ : state) {
+    paper_dynamics(tree, q, qd, out);
+    benchmark::DoNotOptimize(out.H.data());
+  }
+}
+BENCHMARK(BM_PaperHandh);
+
+void BM_NewtonEuler(benchmark::State& state) {
+  const SupportTree& tree = robot().model.support_tree(Side::right);
+  NewtonEulerData d;
+  const VecN q = some_state(0.4), qd = some_state(1.5), qdd = some_state(5.0);
+  for (auto _ : state) benchmark::DoNotOptimize(inverse_dynamics(tree, q, qd, qdd, d));
+}
+BENCHMARK(BM_NewtonEuler);
+
+void BM_ColdSolveReferenceGait(benchmark::State& state) {
+  const GaitParameters gait;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_gait(robot().model, robot().human, gait));
+  state.SetLabel("T 0.75 s, L 0.204 m, 250 Hz samples");
+}
+BENCHMARK(BM_ColdSolveReferenceGait)->Unit(benchmark::kMillisecond);
+
+void BM_WarmSolveNeighbour(benchmark::State& state) {
+  GaitParameters gait;
+  const Solution neighbour = solve_gait(robot().model, robot().human, gait);
+  gait.step_length += 0.005;
+  SolveOptions options;
+  options.warm_start = &neighbour;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_gait(robot().model, robot().human, gait, options));
+  state.SetLabel("from L 0.204 m to 0.209 m");
+}
+BENCHMARK(BM_WarmSolveNeighbour)->Unit(benchmark::kMillisecond);
+
+void BM_Sweep100Gaits(benchmark::State& state) {
+  const auto grid = sweep_grid(GaitParameters{}, "step_length", range_values("step_length", 0.10, 0.298, 0.002, 200));
+  SweepOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(run_sweep(robot(), grid, options));
+  state.SetLabel(std::to_string(grid.size()) + " step lengths");
+}
+BENCHMARK(BM_Sweep100Gaits)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

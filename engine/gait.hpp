@@ -1,0 +1,53 @@
+#pragma once
+// Gait parameters (api.md "Gait parameters"): step period, step length and the ZMP schedule,
+// with the ranges the engine accepts. One shape everywhere: CLI, REST, presets.
+#include "model.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace bopbop {
+
+// A refused parameter: names the field (as in the JSON) and says the accepted range.
+class ParameterError : public std::invalid_argument {
+ public:
+  ParameterError(std::string field, const std::string& message)
+      : std::invalid_argument(message), field_(std::move(field)) {}
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Until phase `until`, the ZMP sits at (x, y) in the support-foot frame (m). y is positive
+// towards the inside (the swing foot's side): mirrored to the support frame for the left foot.
+struct ZmpSegment {
+  double until = 1.0, x = 0.0, y = 0.0;
+};
+using ZmpSchedule = std::vector<ZmpSegment>;
+
+struct Range {
+  double min, max;
+  bool contains(double v) const { return v >= min && v <= max; }
+};
+
+struct GaitParameters {
+  double step_period = 0.75;   // s (paper's reference gait)
+  double step_length = 0.204;  // m
+  ZmpSchedule zmp_schedule = {{0.20, -0.020, 0.0}, {0.75, 0.000, 0.0}, {1.00, 0.035, 0.0}};  // paper, section 4
+
+  static constexpr Range kPeriod{0.5, 1.2};     // s: where a cold solve converges (tests sweep it)
+  static constexpr Range kLength{0.05, 0.34};   // m
+  static constexpr std::size_t kMaxSegments = 16;
+};
+
+// Throws ParameterError for the first bad field: period or length outside its range, or a schedule
+// whose phases do not strictly increase to exactly 1, or with a point outside the sole.
+void validate(const GaitParameters& gait, const Sole& sole);
+void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole);
+
+// The schedule's segment index at phase s in [0, 1]: segment i covers [until_{i-1}, until_i).
+int zmp_segment_at(const ZmpSchedule& schedule, double s);
+
+}  // namespace bopbop

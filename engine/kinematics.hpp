@@ -1,0 +1,50 @@
+#pragma once
+// Paper section 2.1, stages 1 to 3 on the support-rooted tree: the frames of the links as
+// functions of q, then their velocities and the accelerations of their mass centres.
+// Everything here is expressed in the support-foot frame (the paper's reference frame 0).
+#include "model.hpp"
+
+namespace bopbop {
+
+using VecN = Eigen::Matrix<double, kDof, 1>;
+using MatN = Eigen::Matrix<double, kDof, kDof>;
+
+// What the passes write for one body of the tree (support-foot frame).
+struct LinkState {
+  Mat3 R = Mat3::Identity();         // body frame orientation
+  Vec3 origin = Vec3::Zero();        // joint centre Z (the body frame origin)
+  Vec3 axis = Vec3::UnitY();         // joint axis e_i (unit)
+  Vec3 com = Vec3::Zero();           // mass centre
+  Mat3 inertia = Mat3::Zero();       // rotational inertia about the mass centre, R J R^T (link_inertias)
+  Vec3 omega = Vec3::Zero();         // angular velocity
+  Vec3 alpha = Vec3::Zero();         // angular acceleration
+  Vec3 acc_origin = Vec3::Zero();    // linear acceleration of the joint centre
+  Vec3 acc_com = Vec3::Zero();       // linear acceleration of the mass centre (gravity excluded)
+};
+
+struct TreeKinematics {
+  std::array<LinkState, kDof> link;
+};
+
+// Stages 1 and 2: frames of every body for joint angles q (stage 1 is q = 0: the placements).
+// R_j = R_parent * R_placement * Rot(axis, q_j).
+void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin);
+
+// The rotational inertias in the support-foot frame, J_world = R J R^T, after link_frames.
+void link_inertias(const SupportTree& tree, TreeKinematics& kin);
+
+// Stage 3: angular velocities, and the accelerations of joint centres and mass centres for
+// joint accelerations qdd (with qdd = 0 this gives the velocity-product terms alone).
+//   w_j = w_p + e_j qd_j
+//   alpha_j = alpha_p + e_j qdd_j + w_p x e_j qd_j
+//   a_Zj = a_Zp + alpha_p x (Z_j - Z_p) + w_p x (w_p x (Z_j - Z_p))
+//   a_Cj = a_Zj + alpha_j x (C_j - Z_j) + w_j x (w_j x (C_j - Z_j))
+void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin);
+
+// Bit k of ancestors(tree)[j] is set when joint k moves body j (k is j or one of its ancestors).
+std::array<unsigned, kDof> ancestor_masks(const SupportTree& tree);
+
+// World pose of a URDF link carried by tree body j, from the frames of link_frames.
+Pose link_pose(const SupportTree& tree, const TreeKinematics& kin, int body);
+
+}  // namespace bopbop

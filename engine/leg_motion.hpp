@@ -1,0 +1,108 @@
+#pragma once
+// Prescribed leg kinematics q0 (physics.md, "Prescribed leg kinematics"): the six leg joint angles of one
+// step and their exact first and second time derivatives, derived from measured human gait
+// (models/human_gait/) and scaled to a step length L and a step period T.
+//
+// One step: phase s = t / T in [0, 1], single support throughout (the paper's instantaneous weight
+// transfer at s = 0 and 1). Support-foot frame: origin at the centre of the support sole, x forward, z up.
+// The support foot is flat and still; the swing sole centre leaves the ground at x = -L (s = 0) and lands
+// flat at x = +L (s = 1), at rest at both ends; the pelvis stays level (pitch 0). The legs only pitch, so
+// the lateral geometry is rigid: the feet stay under the hips at y = -/+ hip_width / 2.
+//
+// Angle conventions (URDF, every leg joint turns about +y). R_y(a) = [[cos a, 0, sin a], [0, 1, 0],
+// [-sin a, 0, cos a]] takes +z to (sin a, 0, cos a): a positive pitch turns +z towards +x. A link's
+// absolute pitch adds down the chain: thigh = pelvis + hip, shank = thigh + knee, foot = shank + ankle. A
+// leg link hangs along -z at zero angle, so its far end sits at R_y(phi) (0, 0, -l) = -l (sin phi, 0,
+// cos phi): knee = hip - l_thigh (sin phi_t, cos phi_t), ankle = knee - l_shank (sin phi_s, cos phi_s)
+// in (x, z). Hence positive hip pitch swings the thigh back (extension), positive knee pitch is flexion,
+// and positive ankle pitch takes the toes (+x of the foot, R_y(a) (1, 0, 0) = (cos a, 0, -sin a)) down
+// (plantarflexion).
+#include "model.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace bopbop {
+
+// One measured gait cycle of one human leg: absolute sagittal pitch of the thigh and shank against the
+// phase of the cycle (0 = this leg's heel strike, 1 = its next one), in BopBop's convention (above).
+struct HumanGait {
+  std::string source;               // the file it was read from
+  std::vector<double> phase;        // strictly increasing, from 0 to 1
+  std::vector<double> thigh_pitch;  // rad; = -(the file's thigh angle from vertical, + = distal end forward)
+  std::vector<double> shank_pitch;  // rad; the same for the shank
+  double contralateral_toe_off = 0.0;  // phase at which the other foot leaves the ground (single support starts)
+  double ipsilateral_toe_off = 0.0;    // phase at which this foot leaves the ground (its swing starts)
+};
+
+// Reads a derived 101-point cycle (models/human_gait/derived_*_leg_cycle_101pts.csv): '#' comment lines,
+// one of which states "ipsilateral toe-off at X %; contralateral toe-off at Y %", then a header row and
+// comma-separated rows; the columns used are pct_gait_cycle, thigh_angle_from_vertical_deg and
+// shank_angle_from_vertical_deg (degrees). Throws std::runtime_error naming the file and line on bad content.
+HumanGait load_human_gait(const std::string& csv_path);
+
+// Support ankle, support knee, support hip, swing hip, swing knee, swing ankle: URDF angles (rad), their
+// rates (rad/s) and accelerations (rad/s^2).
+struct LegJoints {
+  Eigen::Matrix<double, 6, 1> q, qd, qdd;
+};
+namespace leg_joint {  // indices into LegJoints' vectors (TreeDof already owns the bare names)
+enum : int { support_ankle, support_knee, support_hip, swing_hip, swing_knee, swing_ankle };
+}
+
+// A point of a sagittal path in the support-foot frame: m, m/s, m/s^2.
+struct PathPoint {
+  double x = 0.0, z = 0.0, xd = 0.0, zd = 0.0, xdd = 0.0, zdd = 0.0;
+};
+
+// A polynomial in the phase s, c[0] + c[1] s + ... + c[kDegree] s^kDegree.
+struct PhasePolynomial {
+  static constexpr int kDegree = 8;
+  std::array<double, kDegree + 1> c{};
+};
+
+// The prescribed leg motion of one step for a given body, gait data, step length and period. Immutable;
+// evaluation allocates nothing. Construction fits the human-shaped paths and checks the joint limits.
+class LegMotion {
+ public:
+  // Throws std::invalid_argument naming the field and its accepted range when step_length (m) or
+  // step_period (s) is out of range, or naming what fails when the geometry or gait cannot give a motion
+  // within the joint limits.
+  LegMotion(const LegGeometry& geometry, const HumanGait& gait, double step_length, double step_period);
+
+  void at(double t, LegJoints& out) const;  // 0 <= t <= T (outside, the polynomials extrapolate)
+  PathPoint pelvis(double t) const;         // pelvis origin (the hip-line centre for BopBop), sagittal
+  PathPoint swing_sole(double t) const;     // swing sole centre
+  double step_length() const { return length_; }
+  double step_period() const { return period_; }
+
+  // Supported ranges. Step lengths scale with the leg, l = thigh + shank: [0.04 l, 0.815 l], which is
+  // 0.0196 m to 0.400 m for the shipped 1 m body. At 0.815 l the flat-footed ankles reach -0.78 rad
+  // (support ankle late in the step, swing ankle at lift-off), 0.02 rad inside their limit; below 0.04 l
+  // the robot marks time (and energy per metre loses its meaning).
+  static double min_step_length(const LegGeometry& geometry);
+  static double max_step_length(const LegGeometry& geometry);
+  // Step periods (s). The paths have the same shape for every T, only the rates scale (qd ~ 1/T,
+  // qdd ~ 1/T^2), so these bound the dynamics rather than the geometry: at 0.815 l and 0.3 s (1.33 m/s on
+  // the 1 m body) the pelvis falls at up to 0.97 g mid-step and is thrown up at 6 g at the transfer.
+  static constexpr double kMinPeriod = 0.3, kMaxPeriod = 2.0;
+
+  // The joint limits the motion is checked against at construction (rad).
+  static constexpr double kHipLimit = 1.2;                 // |hip| <= 1.2
+  static constexpr double kKneeMin = 0.05, kKneeMax = 2.3;  // flexion, kept off the straight-leg singularity
+  static constexpr double kAnkleLimit = 0.8;               // |ankle| <= 0.8
+
+ private:
+  PathPoint hip_path(double t) const;
+
+  double length_, period_, rate_;  // rate_ = 1 / T = ds/dt
+  double thigh_, shank_;
+  double ankle_x_, ankle_z_;  // LegGeometry::ankle_from_sole, sagittal
+  double pelvis_to_hip_x_, pelvis_to_hip_z_;  // LegGeometry::hip_from_pelvis, sagittal (zero for BopBop)
+  PhasePolynomial hip_x_, hip_z_, sole_x_, sole_z_;  // m, functions of s
+};
+
+}  // namespace bopbop

@@ -1,0 +1,88 @@
+#pragma once
+// Paper 2.2.2, equations 11 to 14: the initial trunk state [qx; q̇x](0) for which the step ends
+// where the next (mirrored) one starts, W [qx; q̇x](0) = [qx; q̇x](T), found by Newton's method
+// with a finite-difference sensitivity matrix. The paper assumes "an approximate solution of the
+// problem is known"; a cold start gets one by multiple shooting (physics.md explains why single
+// shooting from an upright trunk diverges), a warm start takes the nearest solved gait's.
+#include "cash_karp.hpp"
+#include "semi_inverse.hpp"
+#include "solution.hpp"
+
+namespace bopbop {
+
+struct ShootingSettings {
+  double tolerance = 1e-9;     // converged when max |W z(0) - z(T)| is below it (rad, rad/s)
+  int max_iterations = 40;     // Newton iterations over all phases
+  int nodes = 6;               // multiple-shooting intervals for a cold start: each is short enough
+                               // (T/6) that the trunk's instability grows an error only a few times
+  double fd_step = 1e-6;       // finite-difference perturbation of the initial state (rad, rad/s)
+  double coarse_rel_tol = 1e-7;  // integration tolerance while multiple shooting closes its gaps
+  CashKarpSettings integration;  // the final single shooting and the samples
+};
+
+// W: +1 for the pitch joint and its rate (same at both ends), -1 for roll (mirrored).
+Vec4 mirror(const Vec4& z);
+
+// The trunk's flow over part of one step, piecewise over the ZMP schedule.
+class StepFlow {
+ public:
+  StepFlow(TrunkSystem& system, double step_period, const CashKarpSettings& settings)
+      : system_(system), period_(step_period), settings_(settings) {}
+
+  // z = [qx; q̇x] from t_a to t_b. False when the trunk cannot be integrated (reason in why()).
+  bool advance(double t_a, double t_b, Vec4& z);
+
+  // From 0 to T with observer(t, qx, q̇x, q̈x) at every multiple of sample_interval and at T.
+  template <class Observer>
+  bool sample(Vec4& z, double sample_interval, Observer&& observer);
+
+  double period() const { return period_; }
+  const CashKarpSettings& settings() const { return settings_; }
+  StepFlow with_settings(const CashKarpSettings& s) const { return StepFlow(system_, period_, s); }
+  const std::string& why() const { return why_; }
+  const CashKarpStats& stats() const { return stats_; }
+
+ private:
+  template <class Observer>
+  bool run(double t_a, double t_b, Vec4& z, double sample_interval, Observer&& observer);
+  bool check(CashKarpStatus status);
+
+  TrunkSystem& system_;
+  double period_;
+  CashKarpSettings settings_;
+  CashKarpStats stats_;
+  std::string why_;
+};
+
+struct PeriodicGait {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;
+  Vec4 initial = Vec4::Zero();
+  Mat4 sensitivity = Mat4::Zero();  // U of equation 13: d z(T) / d z(0)
+  std::string reason;               // why it did not converge
+};
+
+// Cold start: multiple shooting from an upright, still trunk, then the paper's single shooting.
+PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings);
+// Warm start from a neighbouring gait's initial state and sensitivity (chord Newton, refreshed
+// by finite differences when it stalls).
+PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, const Vec4& initial,
+                            const Mat4& sensitivity);
+
+template <class Observer>
+bool StepFlow::sample(Vec4& z, double sample_interval, Observer&& observer) {
+  return run(0.0, period_, z, sample_interval, observer);
+}
+
+template <class Observer>
+bool StepFlow::run(double t_a, double t_b, Vec4& z, double sample_interval, Observer&& observer) {
+  Vector<2> q = z.head<2>(), qd = z.tail<2>();
+  const CashKarpStatus status =
+      integrate_second_order<2>(system_, t_a, t_b, q, qd, sample_interval, system_.breakpoints(),
+                                system_.breakpoint_count(), observer, settings_, stats_);
+  z << q, qd;
+  return check(status);
+}
+
+}  // namespace bopbop

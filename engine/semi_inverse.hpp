@@ -1,0 +1,53 @@
+#pragma once
+// Paper 2.2.1, the semi-inverse step: with the leg motion q0 prescribed and the two foot-floor
+// pseudo-joints held still with zero torque (the ZMP condition), equation 10 gives the
+// compensating (waist) accelerations; then equation 1 gives every torque.
+#include "leg_motion.hpp"
+#include "zmp.hpp"
+
+#include <string>
+
+namespace bopbop {
+
+// A waist angle past this (rad) is a trunk lying on its side: the step has failed.
+constexpr double kFallen = 1.5;
+
+// Tree dofs of the prescribed leg joints, in the order of LegJoints.
+constexpr std::array<int, 6> kPrescribed = {support_ankle, support_knee, support_hip,
+                                            swing_hip,     swing_knee,   swing_ankle};
+
+// The trunk's second-order system q̈x = f(t, qx, q̇x) over one step, for the integrator. The
+// ZMP follows the schedule, piecewise constant: the integrator is handed breakpoints() and never
+// evaluates a piece across its ends. Holds its own workspace: evaluating it allocates nothing.
+class TrunkSystem {
+ public:
+  TrunkSystem(const SupportTree& tree, const LegMotion& legs, const ZmpSchedule& schedule);
+
+  // Times (s) where the ZMP jumps, strictly inside (0, T).
+  const double* breakpoints() const { return breakpoint_.data(); }
+  int breakpoint_count() const { return segments_ - 1; }
+  // The scheduled ZMP at t, in the support-foot frame; segment i holds for t < breakpoint i.
+  const Vec3& zmp_at(double t) const;
+
+  // q̈x from equation 10. False, with failure() saying where, when Phi is singular.
+  bool operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qxdd);
+
+  // The whole tree's q, q̇, q̈ at t: prescribed legs, still pseudo-joints, and the trunk's.
+  void tree_state(double t, const Vec2& qx, const Vec2& qxd, const Vec2& qxdd, VecN& q, VecN& qd, VecN& qdd) const;
+
+  const std::string& failure() const { return failure_; }
+  long evaluations() const { return evaluations_; }  // calls so far: the cost of a solve
+
+ private:
+  const SupportTree& tree_;
+  const LegMotion& legs_;
+  int segments_ = 0;
+  std::array<double, GaitParameters::kMaxSegments> breakpoint_{};
+  std::array<Vec3, GaitParameters::kMaxSegments> zmp_;
+  TreeKinematics kin_;
+  ZmpEquations eq_;
+  std::string failure_;
+  long evaluations_ = 0;
+};
+
+}  // namespace bopbop

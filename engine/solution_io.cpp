@@ -1,0 +1,143 @@
+#include "solution_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <ostream>
+
+namespace bopbop {
+
+using nlohmann::json;
+
+namespace {
+
+double number_field(const json& j, const std::string& field) {
+  if (!j.is_number()) throw ParameterError(field, field + " must be a number, got " + std::string(j.type_name()));
+  return j.get<double>();
+}
+
+ZmpSchedule schedule_from_json(const json& j) {
+  if (!j.is_array()) throw ParameterError("zmp_schedule", "zmp_schedule must be an array of {until, x, y}");
+  ZmpSchedule schedule;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string name = "zmp_schedule[" + std::to_string(i) + "]";
+    const json& item = j[i];
+    if (!item.is_object()) throw ParameterError(name, name + " must be an object {until, x, y}");
+    ZmpSegment seg;
+    seg.y = 0.0;
+    bool has_until = false, has_x = false;
+    for (const auto& [key, value] : item.items()) {
+      if (key == "until") { seg.until = number_field(value, name + ".until"); has_until = true; }
+      else if (key == "x") { seg.x = number_field(value, name + ".x"); has_x = true; }
+      else if (key == "y") seg.y = number_field(value, name + ".y");
+      else throw ParameterError(name + "." + key, "unknown field " + name + "." + key + " (accepted: until, x, y)");
+    }
+    if (!has_until) throw ParameterError(name + ".until", name + ".until is required");
+    if (!has_x) throw ParameterError(name + ".x", name + ".x is required");
+    schedule.push_back(seg);
+  }
+  return schedule;
+}
+
+json joint_columns(const std::vector<JointValues>& rows) {
+  json out = json::array();
+  for (const JointValues& r : rows) out.push_back(r);
+  return out;
+}
+
+}  // namespace
+
+GaitParameters gait_from_json(const json& j, const GaitParameters& base) {
+  if (!j.is_object()) throw ParameterError("", "the gait must be a JSON object");
+  GaitParameters gait = base;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "step_period") gait.step_period = number_field(value, key);
+    else if (key == "step_length") gait.step_length = number_field(value, key);
+    else if (key == "zmp_schedule") gait.zmp_schedule = schedule_from_json(value);
+    else throw ParameterError(key, "unknown field " + key + " (accepted: step_period, step_length, zmp_schedule)");
+  }
+  return gait;
+}
+
+json gait_to_json(const GaitParameters& gait) {
+  json schedule = json::array();
+  for (const ZmpSegment& s : gait.zmp_schedule) schedule.push_back({{"until", s.until}, {"x", s.x}, {"y", s.y}});
+  return {{"step_period", gait.step_period}, {"step_length", gait.step_length}, {"zmp_schedule", schedule}};
+}
+
+const std::vector<const char*> kSummaryFields = {
+    "iterations", "residual", "mean_power", "peak_power", "mean_positive_power", "mean_signed_power",
+    "energy_per_step", "energy_per_metre", "trunk_pitch_mean", "trunk_pitch_max", "trunk_roll_max",
+    "trunk_inclination_mean", "pen_lateral_excursion", "pen_forward_excursion", "zmp_deviation_max",
+    "evaluations", "solve_time"};
+
+namespace {
+std::array<double, 17> summary_values(const Summary& s) {
+  return {static_cast<double>(s.iterations), s.residual, s.mean_power, s.peak_power, s.mean_positive_power,
+          s.mean_signed_power, s.energy_per_step, s.energy_per_metre, s.trunk_pitch_mean, s.trunk_pitch_max,
+          s.trunk_roll_max, s.trunk_inclination_mean, s.pen_lateral_excursion, s.pen_forward_excursion,
+          s.zmp_deviation_max, static_cast<double>(s.evaluations), s.solve_time};
+}
+}  // namespace
+
+json summary_to_json(const Summary& s) {
+  json out = {{"converged", s.converged}};
+  const auto values = summary_values(s);
+  for (std::size_t i = 0; i < kSummaryFields.size(); ++i) out[kSummaryFields[i]] = values[i];
+  out["iterations"] = s.iterations;
+  out["evaluations"] = s.evaluations;
+  return out;
+}
+
+void write_summary_csv_row(const Summary& s, std::ostream& out) {
+  const auto values = summary_values(s);
+  out << std::setprecision(10);
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? "," : "") << values[i];
+}
+
+json solution_to_json(const Solution& sol, const Model& model) {
+  json joints = json::array();
+  for (const Joint& j : model.joints) joints.push_back(j.name);
+  const Samples& s = sol.samples;
+  json samples = {{"t", s.t},
+                  {"q", joint_columns(s.q)},
+                  {"qd", joint_columns(s.qd)},
+                  {"qdd", joint_columns(s.qdd)},
+                  {"torque", joint_columns(s.torque)},
+                  {"power", joint_columns(s.power)},
+                  {"zmp", s.zmp},
+                  {"com", s.com},
+                  {"pen", s.pen}};
+  return {{"gait", gait_to_json(sol.gait)},
+          {"summary", summary_to_json(sol.summary)},
+          {"support_foot", side_name(sol.support)},
+          {"frame", "support_foot"},
+          {"joints", joints},
+          {"samples", samples}};
+}
+
+void write_solution_csv(const Solution& sol, const Model& model, std::ostream& out) {
+  const Summary& sm = sol.summary;
+  const auto values = summary_values(sm);
+  out << std::setprecision(10);
+  out << "# bopbop solve: step_period " << sol.gait.step_period << " s, step_length " << sol.gait.step_length
+      << " m, support_foot " << side_name(sol.support) << ", positions in the support-foot frame\n";
+  out << "# converged " << (sm.converged ? "true" : "false") << "\n";
+  for (std::size_t i = 0; i < values.size(); ++i) out << "# " << kSummaryFields[i] << " " << values[i] << "\n";
+  out << "t";
+  for (const char* quantity : {"q", "qd", "qdd", "torque", "power"})
+    for (const Joint& j : model.joints) out << "," << quantity << ":" << j.name;
+  out << ",zmp_x,zmp_y,com_x,com_y,com_z,pen_x,pen_y,pen_z\n";
+  const Samples& s = sol.samples;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    out << s.t[k];
+    for (const auto* rows : {&s.q, &s.qd, &s.qdd, &s.torque, &s.power})
+      for (double v : (*rows)[k]) out << "," << v;
+    out << "," << s.zmp[k][0] << "," << s.zmp[k][1];
+    for (double v : s.com[k]) out << "," << v;
+    for (double v : s.pen[k]) out << "," << v;
+    out << "\n";
+  }
+}
+
+}  // namespace bopbop

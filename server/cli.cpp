@@ -1,0 +1,87 @@
+#include "cli.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace bopbop::cli {
+
+namespace {
+const Flag* find_flag(const Command& c, const std::string& name) {
+  for (const Flag& f : c.flags)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+}  // namespace
+
+Arguments::Arguments(const Command& command, const std::vector<std::string>& args) : command_(command) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      help_ = true;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "' (see bopbop " + command.name + " --help)");
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const Flag* flag = find_flag(command, name);
+    if (!flag) throw UsageError("unknown flag --" + name + " for bopbop " + command.name + " (see --help)");
+    if (flag->value.empty()) {
+      values_[name] = "1";
+      continue;
+    }
+    if (eq == std::string::npos) {
+      if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value: " + flag->value);
+      value = args[++i];
+    }
+    values_[name] = value;
+  }
+}
+
+std::string Arguments::text(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it != values_.end()) return it->second;
+  const Flag* flag = find_flag(command_, name);
+  return flag ? flag->default_value : std::string();
+}
+
+double Arguments::number(const std::string& name, double min, double max, const std::string& unit) const {
+  const std::string t = text(name);
+  std::size_t used = 0;
+  double v = NAN;
+  try {
+    v = std::stod(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != t.size() || t.empty() || !std::isfinite(v) || v < min || v > max) {
+    std::ostringstream out;
+    out << "--" << name << " must be a number between " << min << " and " << max << " " << unit << ", got '" << t << "'";
+    throw UsageError(out.str());
+  }
+  return v;
+}
+
+int Arguments::integer(const std::string& name, int min, int max) const {
+  const double v = number(name, min, max, "");
+  if (v != std::floor(v)) throw UsageError("--" + name + " must be a whole number, got '" + text(name) + "'");
+  return static_cast<int>(v);
+}
+
+std::string help_text(const Command& command) {
+  std::ostringstream out;
+  out << "usage: bopbop " << command.name << " [flags]\n\n" << command.summary << "\n\nflags:\n";
+  for (const Flag& f : command.flags) {
+    std::string left = "  --" + f.name + (f.value.empty() ? "" : " " + f.value);
+    out << left << std::string(left.size() < 30 ? 30 - left.size() : 1, ' ') << f.help;
+    if (!f.default_value.empty()) out << " (default: " << f.default_value << ")";
+    out << "\n";
+  }
+  out << "  --help                      this text\n";
+  return out.str();
+}
+
+}  // namespace bopbop::cli

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# bopbop_test(NAME source...): a GoogleTest program on the engine, registered with CTest.
+# Tests find models/ through BOPBOP_MODELS_DIR.
+function(bopbop_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bopbop_engine GTest::gtest_main bopbop_warnings)
+  target_compile_definitions(${name} PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(engine)
