@@ -26,8 +26,8 @@ Mat3 rotate(const Mat3& R, const Vec3& axis, double q) {
 
 }  // namespace
 
-void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin) {
-  for (int j = 0; j < kDof; ++j) {
+void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin, int begin, int end) {
+  for (int j = begin; j < end; ++j) {
     const TreeBody& b = tree.body[j];
     LinkState& s = kin.link[j];
     Mat3 R_parent = Mat3::Identity();
@@ -45,8 +45,9 @@ void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin) {
   }
 }
 
-void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin) {
-  for (int j = 0; j < kDof; ++j) {
+void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin, int begin,
+                        int end) {
+  for (int j = begin; j < end; ++j) {
     const TreeBody& b = tree.body[j];
     LinkState& s = kin.link[j];
     Vec3 w_p = Vec3::Zero(), alpha_p = Vec3::Zero(), a_p = Vec3::Zero(), Z_p = s.origin;

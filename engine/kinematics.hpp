@@ -28,7 +28,8 @@ struct TreeKinematics {
 
 // Stages 1 and 2: frames of every body for joint angles q (stage 1 is q = 0: the placements).
 // R_j = R_parent * R_placement * Rot(axis, q_j).
-void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin);
+// Bodies [begin, end) only: the others must already hold this q's frames (their parents' at least).
+void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin, int begin = 0, int end = kDof);
 
 // The rotational inertias in the support-foot frame, J_world = R J R^T, after link_frames.
 void link_inertias(const SupportTree& tree, TreeKinematics& kin);
@@ -39,7 +40,8 @@ void link_inertias(const SupportTree& tree, TreeKinematics& kin);
 //   alpha_j = alpha_p + e_j qdd_j + w_p x e_j qd_j
 //   a_Zj = a_Zp + alpha_p x (Z_j - Z_p) + w_p x (w_p x (Z_j - Z_p))
 //   a_Cj = a_Zj + alpha_j x (C_j - Z_j) + w_j x (w_j x (C_j - Z_j))
-void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin);
+void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin,
+                        int begin = 0, int end = kDof);
 
 // Bit k of ancestors(tree)[j] is set when joint k moves body j (k is j or one of its ancestors).
 std::array<unsigned, kDof> ancestor_masks(const SupportTree& tree);

@@ -26,30 +26,19 @@ class MultipleShooting {
   bool residual(const Eigen::VectorXd& Z, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
     if (J) J->setZero(size(), size());
     for (int k = 0; k < n_; ++k) {
-      const Vec4 z_k = Z.segment<4>(4 * k);
-      Vec4 end = z_k;
-      if (!flow_.advance(t(k), t(k + 1), end)) return false;
+      Vec4 end = Z.segment<4>(4 * k);
+      Mat4& M = M_[static_cast<std::size_t>(k)];
+      if (!(J ? flow_.advance_with_sensitivity(t(k), t(k + 1), end, M, fd_) : flow_.advance(t(k), t(k + 1), end)))
+        return false;
       const bool last = k == n_ - 1;
       const Vec4 target = last ? Vec4(mirror(Z.segment<4>(0))) : Vec4(Z.segment<4>(4 * (k + 1)));
       r.segment<4>(4 * k) = end - target;
       if (!J) continue;
-      Mat4& M = M_[static_cast<std::size_t>(k)];
-      for (int i = 0; i < 4; ++i) {
-        Vec4 z = z_k;
-        z[i] += fd_;
-        if (!flow_.advance(t(k), t(k + 1), z)) return false;
-        M.col(i) = (z - end) / fd_;
-      }
       J->block<4, 4>(4 * k, 4 * k) = M;
       const int next = last ? 0 : 4 * (k + 1);
       J->block<4, 4>(4 * k, next) -= last ? Mat4(kW.asDiagonal()) : Mat4::Identity();
     }
     return true;
-  }
-
-  // The interval sensitivities as the (updated) Jacobian holds them: its diagonal blocks.
-  void refresh_sensitivities(const Eigen::MatrixXd& J) {
-    for (int k = 0; k < n_; ++k) M_[static_cast<std::size_t>(k)] = J.block<4, 4>(4 * k, 4 * k);
   }
 
   // U of equation 13 by the chain rule: the product of the interval sensitivities.
@@ -114,36 +103,44 @@ bool shoot_multiple(MultipleShooting& ms, StepFlow& flow, Eigen::VectorXd& Z, do
       return false;
     }
   }
-  ms.refresh_sensitivities(J);
-  return true;
-}
-
-// Finite-difference sensitivity of the whole step (equation 13's U, without its scaling).
-bool step_sensitivity(StepFlow& flow, const Vec4& z0, const Vec4& zT, double fd, Mat4& U) {
-  for (int i = 0; i < 4; ++i) {
-    Vec4 z = z0;
-    z[i] += fd;
-    if (!flow.advance(0.0, flow.period(), z)) return false;
-    U.col(i) = (z - zT) / fd;
+  // The updated J is good enough to converge but not to hand on: measure the interval
+  // sensitivities again at the solution, so that U (equation 13) is accurate for the
+  // single-shooting polish and for gaits warm-started from this one.
+  if (!ms.residual(Z, r, &J)) {
+    reason = "the trunk cannot be integrated at the periodic gait: " + flow.why();
+    return false;
   }
   return true;
 }
 
-// The paper's Newton loop (equations 12 to 14): correct z(0) by (U - W)^-1 (W z(0) - z(T)).
-// U comes from the caller (multiple shooting or a neighbouring gait), is kept up to date by
-// Broyden updates, and is measured again by finite differences when the residual stops halving.
-void shoot_single(StepFlow& flow, const ShootingSettings& settings, PeriodicGait& g) {
+// One full-step flow for the single-shooting loop; recording the samples when asked to, so that
+// the flow that proves convergence is also the one whose samples are written.
+bool full_step(StepFlow& flow, Vec4& z, TrunkSamples* record, double sample_interval) {
+  if (!record) return flow.advance(0.0, flow.period(), z);
+  record->clear();
+  return flow.sample(z, sample_interval, [record](double t, const Vector<2>& q, const Vector<2>& qd,
+                                                  const Vector<2>& qdd) { record->add(t, q, qd, qdd); });
+}
+
+// The paper's Newton loop (equations 12 to 14): correct z(0) by (U - W)^-1 (W z(0) - z(T)) until
+// the residual is below `tolerance`. U comes from the caller (multiple shooting or a neighbouring
+// gait), is kept up to date by Broyden updates, and is measured again (internal numerical
+// differentiation) when the residual stops halving.
+void shoot_single(StepFlow& flow, const ShootingSettings& settings, double tolerance, PeriodicGait& g,
+                  TrunkSamples* record = nullptr, double sample_interval = 0.0) {
+  g.converged = false;
   Vec4 zT = g.initial;
-  if (!flow.advance(0.0, flow.period(), zT)) {
+  Mat4 U = g.sensitivity;
+  if (!full_step(flow, zT, record, sample_interval)) {
     g.reason = "the trunk cannot be integrated over the step: " + flow.why();
     return;
   }
-  Mat4 J = g.sensitivity - Mat4(kW.asDiagonal());
+  Mat4 J = U - Mat4(kW.asDiagonal());
   Vec4 G = zT - mirror(g.initial);  // equation 11's defect
   double previous = std::numeric_limits<double>::infinity();
   for (;;) {
     g.residual = G.lpNorm<Eigen::Infinity>();
-    if (g.residual <= settings.tolerance) {
+    if (g.residual <= tolerance) {
       g.converged = true;
       g.sensitivity = J + Mat4(kW.asDiagonal());
       return;
@@ -153,9 +150,9 @@ void shoot_single(StepFlow& flow, const ShootingSettings& settings, PeriodicGait
                  std::to_string(settings.max_iterations) + " iterations";
       return;
     }
-    if (g.residual > 0.5 * previous) {
-      Mat4 U;
-      if (!step_sensitivity(flow, g.initial, zT, settings.fd_step, U)) {
+    if (g.residual > 0.5 * previous) {  // Broyden's J has drifted: measure U again (equation 13)
+      Vec4 z = g.initial;
+      if (!flow.advance_with_sensitivity(0.0, flow.period(), z, U, settings.fd_step)) {
         g.reason = "the trunk cannot be integrated near the periodic gait: " + flow.why();
         return;
       }
@@ -164,7 +161,7 @@ void shoot_single(StepFlow& flow, const ShootingSettings& settings, PeriodicGait
     previous = g.residual;
     const Vec4 step = -J.partialPivLu().solve(G);
     Vec4 z = g.initial + step;
-    if (!flow.advance(0.0, flow.period(), z)) {
+    if (!full_step(flow, z, record, sample_interval)) {
       g.reason = "Newton left the region where the trunk can be integrated: " + flow.why();
       return;
     }
@@ -174,6 +171,12 @@ void shoot_single(StepFlow& flow, const ShootingSettings& settings, PeriodicGait
     zT = z;
     G = G_new;
   }
+}
+
+StepFlow coarse_flow_of(const StepFlow& flow, const ShootingSettings& settings) {
+  CashKarpSettings coarse = flow.settings();
+  coarse.rel_tol = std::max(coarse.rel_tol, settings.coarse_rel_tol);
+  return flow.with_settings(coarse);
 }
 
 }  // namespace
@@ -198,30 +201,52 @@ bool StepFlow::advance(double t_a, double t_b, Vec4& z) {
   return run(t_a, t_b, z, 0.0, [](double, const Vector<2>&, const Vector<2>&, const Vector<2>&) {});
 }
 
-PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings) {
+bool StepFlow::advance_with_sensitivity(double t_a, double t_b, Vec4& z, Mat4& M, double fd) {
+  using Bundle = Vector<20>;  // [z, z + fd e_1, ..., z + fd e_4]
+  Bundle y;
+  for (int i = 0; i < 5; ++i) y.segment<4>(4 * i) = z + (i ? Vec4(fd * Vec4::Unit(i - 1)) : Vec4::Zero());
+  const auto rhs = [this](double t, const Bundle& state, Bundle& dydt) {
+    for (int i = 0; i < 5; ++i) {
+      Vector<2> qdd;
+      if (!system_(t, state.segment<2>(4 * i), state.segment<2>(4 * i + 2), qdd)) return false;
+      dydt.segment<2>(4 * i) = state.segment<2>(4 * i + 2);
+      dydt.segment<2>(4 * i + 2) = qdd;
+    }
+    return true;
+  };
+  const CashKarpStatus status = integrate(rhs, t_a, t_b, y, 0.0, system_.breakpoints(), system_.breakpoint_count(),
+                                          [](double, const Bundle&) {}, settings_, stats_);
+  if (!check(status)) return false;
+  z = y.head<4>();
+  for (int i = 0; i < 4; ++i) M.col(i) = (y.segment<4>(4 * (i + 1)) - z) / fd;
+  return true;
+}
+
+PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, double sample_interval,
+                            TrunkSamples& samples) {
   PeriodicGait g;
   // Multiple shooting on a coarser integration (its own error is what it needs to beat), then
   // the paper's single shooting on the full accuracy.
-  CashKarpSettings coarse = flow.settings();
-  coarse.rel_tol = std::max(coarse.rel_tol, settings.coarse_rel_tol);
-  StepFlow coarse_flow = flow.with_settings(coarse);
-  MultipleShooting ms(coarse_flow, settings.nodes, settings.fd_step);
+  StepFlow coarse = coarse_flow_of(flow, settings);
+  MultipleShooting ms(coarse, settings.nodes, settings.fd_step);
   Eigen::VectorXd Z = Eigen::VectorXd::Zero(ms.size());  // upright, still trunk at every node
-  if (!shoot_multiple(ms, coarse_flow, Z, 10.0 * settings.coarse_rel_tol, g.iterations, settings.max_iterations,
-                      g.reason))
+  if (!shoot_multiple(ms, coarse, Z, 10.0 * settings.coarse_rel_tol, g.iterations, settings.max_iterations, g.reason))
     return g;
   g.initial = Z.head<4>();
   g.sensitivity = ms.step_sensitivity();
-  shoot_single(flow, settings, g);
+  shoot_single(flow, settings, settings.tolerance, g, &samples, sample_interval);
   return g;
 }
 
 PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, const Vec4& initial,
-                            const Mat4& sensitivity) {
+                            const Mat4& sensitivity, double sample_interval, TrunkSamples& samples) {
   PeriodicGait g;
   g.initial = initial;
   g.sensitivity = sensitivity;
-  shoot_single(flow, settings, g);
+  // Inexact Newton: the first corrections need only the coarse integration's accuracy.
+  StepFlow coarse = coarse_flow_of(flow, settings);
+  shoot_single(coarse, settings, 10.0 * settings.coarse_rel_tol, g);
+  if (g.converged) shoot_single(flow, settings, settings.tolerance, g, &samples, sample_interval);
   return g;
 }
 

@@ -32,6 +32,11 @@ class StepFlow {
   // z = [qx; q̇x] from t_a to t_b. False when the trunk cannot be integrated (reason in why()).
   bool advance(double t_a, double t_b, Vec4& z);
 
+  // The same, and M = d z(t_b) / d z(t_a) by internal numerical differentiation: the four
+  // perturbed states (by fd) ride in one ODE with the nominal one, so they share its steps and
+  // the difference quotients carry no step-selection noise.
+  bool advance_with_sensitivity(double t_a, double t_b, Vec4& z, Mat4& M, double fd);
+
   // From 0 to T with observer(t, qx, q̇x, q̈x) at every multiple of sample_interval and at T.
   template <class Observer>
   bool sample(Vec4& z, double sample_interval, Observer&& observer);
@@ -63,12 +68,25 @@ struct PeriodicGait {
   std::string reason;               // why it did not converge
 };
 
+// The trunk's trajectory at constant intervals: what the flow that proved convergence saw.
+struct TrunkSamples {
+  std::vector<double> t;
+  std::vector<Vec2> q, qd, qdd;
+  void clear() { t.clear(), q.clear(), qd.clear(), qdd.clear(); }
+  void reserve(std::size_t n) { t.reserve(n), q.reserve(n), qd.reserve(n), qdd.reserve(n); }
+  void add(double time, const Vec2& a, const Vec2& b, const Vec2& c) {
+    t.push_back(time), q.push_back(a), qd.push_back(b), qdd.push_back(c);
+  }
+};
+
 // Cold start: multiple shooting from an upright, still trunk, then the paper's single shooting.
-PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings);
-// Warm start from a neighbouring gait's initial state and sensitivity (chord Newton, refreshed
-// by finite differences when it stalls).
+// `samples` receives the converged trajectory every sample_interval (reserve it first).
+PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, double sample_interval,
+                            TrunkSamples& samples);
+// Warm start from a neighbouring gait's initial state and sensitivity (Broyden-updated Newton,
+// measured again when it stalls; coarse integration first, then full accuracy).
 PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, const Vec4& initial,
-                            const Mat4& sensitivity);
+                            const Mat4& sensitivity, double sample_interval, TrunkSamples& samples);
 
 template <class Observer>
 bool StepFlow::sample(Vec4& z, double sample_interval, Observer&& observer) {

@@ -19,10 +19,10 @@ const Vec3& TrunkSystem::zmp_at(double t) const {
   return zmp_[i];
 }
 
-void TrunkSystem::tree_state(double t, const Vec2& qx, const Vec2& qxd, const Vec2& qxdd, VecN& q, VecN& qd,
-                             VecN& qdd) const {
-  LegJoints legs;
-  legs_.at(t, legs);
+namespace {
+
+// The tree's q, q̇, q̈ from the prescribed legs and the trunk's state; pseudo-joints still.
+void assemble(const LegJoints& legs, const Vec2& qx, const Vec2& qxd, const Vec2& qxdd, VecN& q, VecN& qd, VecN& qdd) {
   q.setZero();
   qd.setZero();
   qdd.setZero();
@@ -38,6 +38,15 @@ void TrunkSystem::tree_state(double t, const Vec2& qx, const Vec2& qxd, const Ve
   }
 }
 
+}  // namespace
+
+void TrunkSystem::tree_state(double t, const Vec2& qx, const Vec2& qxd, const Vec2& qxdd, VecN& q, VecN& qd,
+                             VecN& qdd) const {
+  LegJoints legs;
+  legs_.at(t, legs);
+  assemble(legs, qx, qxd, qxdd, q, qd, qdd);
+}
+
 bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qxdd) {
   ++evaluations_;
   if (!(qx.lpNorm<Eigen::Infinity>() < kFallen)) {  // NaN included
@@ -46,10 +55,16 @@ bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qx
     failure_ = out.str();
     return false;
   }
+  // Only the waist bodies depend on the trunk's state: at the time of the previous call (the
+  // perturbed copies of a sensitivity bundle) the legs' motion and kinematics are still here.
+  const bool same_legs = t == kin_time_;
+  if (!same_legs) legs_.at(t, legs_at_);
   VecN q, qd, qdd;
-  tree_state(t, qx, qxd, Vec2::Zero(), q, qd, qdd);  // q̈x = 0: equation 10 collects its terms in Phi
-  link_frames(tree_, q, kin_);
-  link_accelerations(tree_, qd, qdd, kin_);
+  assemble(legs_at_, qx, qxd, Vec2::Zero(), q, qd, qdd);  // q̈x = 0: equation 10 collects its terms in Phi
+  const int begin = same_legs ? kCompensatingBodies.first : 0, end = same_legs ? kCompensatingBodies.second : kDof;
+  link_frames(tree_, q, kin_, begin, end);
+  link_accelerations(tree_, qd, qdd, kin_, begin, end);
+  kin_time_ = t;
   zmp_equations(tree_, kin_, zmp_at(t), eq_);
   // Phi is singular when the trunk's accelerations cannot move the ZMP in some direction.
   const double det = eq_.Phi.determinant();

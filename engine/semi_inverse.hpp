@@ -5,9 +5,15 @@
 #include "leg_motion.hpp"
 #include "zmp.hpp"
 
+#include <limits>
 #include <string>
+#include <utility>
 
 namespace bopbop {
+
+// The tree bodies moved by the compensating joints and by nothing else downstream of them:
+// [waist pitch, swing hip) in the tree order (the swing leg hangs from the pelvis, not the trunk).
+constexpr std::pair<int, int> kCompensatingBodies = {tree_waist_pitch, swing_hip};
 
 // A waist angle past this (rad) is a trunk lying on its side: the step has failed.
 constexpr double kFallen = 1.5;
@@ -45,6 +51,8 @@ class TrunkSystem {
   std::array<double, GaitParameters::kMaxSegments> breakpoint_{};
   std::array<Vec3, GaitParameters::kMaxSegments> zmp_;
   TreeKinematics kin_;
+  LegJoints legs_at_;
+  double kin_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of legs_at_ and kin_'s leg bodies
   ZmpEquations eq_;
   std::string failure_;
   long evaluations_ = 0;

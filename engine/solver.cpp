@@ -171,18 +171,21 @@ Solution solve_gait(const Model& model, const HumanGait& human, const GaitParame
   TrunkSystem system(tree, legs, gait.zmp_schedule);
   StepFlow flow(system, gait.step_period, options.shooting.integration);
 
+  const double interval = 1.0 / options.rate;
+  const std::size_t n_samples = static_cast<std::size_t>(gait.step_period * options.rate) + 2;
+  TrunkSamples trunk;
+  trunk.reserve(n_samples);
   const PeriodicGait periodic =
       options.warm_start ? solve_periodic(flow, options.shooting, options.warm_start->initial_state,
-                                          options.warm_start->sensitivity)
-                         : solve_periodic(flow, options.shooting);
+                                          options.warm_start->sensitivity, interval, trunk)
+                         : solve_periodic(flow, options.shooting, interval, trunk);
   if (!periodic.converged) throw InfeasibleGait("no periodic gait found: " + periodic.reason);
   sol.initial_state = periodic.initial;
   sol.sensitivity = periodic.sensitivity;
 
   Sampler sampler(model, tree, system, sol.samples);
-  sampler.reserve(static_cast<std::size_t>(gait.step_period * options.rate) + 2);
-  Vec4 z = periodic.initial;
-  if (!flow.sample(z, 1.0 / options.rate, sampler)) throw InfeasibleGait("sampling failed: " + flow.why());
+  sampler.reserve(n_samples);
+  for (std::size_t k = 0; k < trunk.t.size(); ++k) sampler(trunk.t[k], trunk.q[k], trunk.qd[k], trunk.qdd[k]);
   check_trunk_limits(model, sol.samples);
 
   Summary& s = sol.summary;

@@ -1,0 +1,115 @@
+#pragma once
+// The paper's program team (section 3): the Director runs the loop and keeps the Drawer (frame
+// producer, display rate), the Motion Coordinator (online dynamics, motion rate) and BopBop
+// World (the ground, world rate) on their own sampling rates with synchronised watches; the
+// Writer's commands arrive in a mailbox, urgent ones first; the Producer keeps statistics.
+// No networking here and no threads of its own: the server runs run() on a thread of its choice,
+// or a test calls tick() directly.
+#include "solution.hpp"
+#include "solver.hpp"
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bopbop {
+
+struct DirectorRates {
+  double display = 60.0;   // Hz, frames (the Drawer)
+  double motion = 1000.0;  // Hz, forward-dynamics steps (the Motion Coordinator)
+  double world = 100.0;    // Hz, BopBop World's cycle
+};
+
+// A link's world pose in a frame: position (m) and orientation as a unit quaternion (w, x, y, z).
+struct LinkPose {
+  std::array<double, 3> position{};
+  std::array<double, 4> orientation{{1.0, 0.0, 0.0, 0.0}};
+};
+
+// One state frame (api.md, WebSocket): everything a viewer draws, no kinematics left to do.
+// World frame: x forward, y left, z up; the walk starts with the right foot's sole centre at the origin.
+struct Frame {
+  long index = 0;              // frames produced since the start (or the last reset)
+  double time = 0.0;           // s, simulation time
+  long step = 0;               // step index since the start
+  Side support = Side::right;  // support foot of the current step
+  JointValues q{};             // rad, actuated order (kActuatedNames)
+  std::vector<LinkPose> links; // one per Model::links entry, same order
+  std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
+  double power = 0.0;          // W, required: sum |P_i q̇_i|
+  JointValues joint_power{};   // W, P_i q̇_i
+  bool tipping = false;        // the ZMP left the sole: the robot is falling, walking stopped
+  double speed = 1.0;          // the speed factor in force
+  bool paused = false;
+};
+
+// Commands of the mailbox (the Writer's texts). Pause and reset are urgent: they overtake the
+// normal ones waiting in the mailbox.
+struct Command {
+  enum Kind { set_gait, pause, resume, reset, speed, push } kind = pause;
+  std::shared_ptr<const Solution> gait;  // set_gait: an already solved gait (solve off the loop)
+  double speed_factor = 1.0;             // speed: 0.1 to 4
+  std::array<double, 3> force{};         // push: N, world frame, on the trunk's mass centre
+  double duration = 0.0;                 // push: s
+  bool urgent() const { return kind == pause || kind == reset; }
+};
+
+struct ModuleStats {
+  double cpu_seconds = 0.0;  // thread CPU time spent in the module's cycles
+  long cycles = 0;
+  double watch = 0.0;        // s, the module's internal watch
+};
+
+// The Producer's figures, readable at any time from any thread.
+struct ProducerStats {
+  ModuleStats drawer, motion, world;
+  long ticks = 0;
+  long overruns = 0;          // ticks that took longer than their real-time budget
+  long solves = 0;            // gaits taken (set_gait commands applied)
+  double last_solve_time = 0.0, mean_solve_time = 0.0;  // s, of the solutions taken
+  long commands = 0;
+};
+
+struct SimStatus {
+  bool paused = false;
+  double speed = 1.0;
+  long step = 0;
+  Side support = Side::right;
+  bool tipping = false;
+  double time = 0.0;
+  std::shared_ptr<const Solution> gait;    // the gait being walked
+  std::shared_ptr<const Solution> next;    // waiting for the next step boundary, if any
+};
+
+class Director {
+ public:
+  // Starts walking `gait` (solved) from its initial state, right foot on the ground at the origin.
+  Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {});
+  ~Director();
+
+  // From any thread. Checks ranges (speed 0.1 to 4, push force and duration bounds): throws
+  // ParameterError naming the field before anything is posted.
+  void post(Command command);
+
+  // One display tick: take the mailbox, advance the Drawer's watch by 1/display, run the motion
+  // and the world until their watches catch up, and return the frame. Deterministic: no clock.
+  const Frame& tick();
+
+  // Real-time loop until `stop` is set: tick(), hand the frame to `on_frame`, then sleep to the
+  // tick's deadline (wall clock, scaled by the speed factor); a late tick counts an overrun and
+  // the schedule moves on instead of stretching silently.
+  void run(const std::atomic<bool>& stop, const std::function<void(const Frame&)>& on_frame);
+
+  SimStatus status() const;      // any thread
+  ProducerStats stats() const;   // any thread
+  const DirectorRates& rates() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bopbop
