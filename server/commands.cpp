@@ -53,6 +53,8 @@ GaitParameters gait_from_flags(const Arguments& args, bool period_is_range, bool
       gait.zmp_schedule = gait_from_json({{"zmp_schedule", nlohmann::json::parse(in)}}).zmp_schedule;
     } catch (const nlohmann::json::exception& e) {
       throw UsageError("--zmp: " + args.text("zmp") + " is not JSON: " + e.what());
+    } catch (const ParameterError& e) {
+      throw UsageError("--zmp: " + std::string(e.what()));
     }
   }
   return gait;

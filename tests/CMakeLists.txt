@@ -11,3 +11,6 @@ function(bopbop_test name)
 endfunction()
 
 add_subdirectory(engine)
+
+# The command line, end to end.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:bopbop>)

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# The bopbop command line as a user meets it: outputs, --help, and the documented exit statuses
+# (0 done, 2 bad arguments with a one-line reason, 3 infeasible gait).
+#   tests/cli/test_cli.sh path/to/bopbop
+set -u
+bopbop=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0 failed=0
+
+check() {  # check NAME CONDITION-COMMAND...
+  local name=$1; shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name"; fi
+}
+run() {  # run EXPECTED-STATUS ARGS... ; leaves stdout in $tmp/out, stderr in $tmp/err
+  local want=$1; shift
+  "$bopbop" "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  [[ $got == "$want" ]] || { echo "  bopbop $* exited $got, expected $want; stderr: $(head -c 300 "$tmp/err")"; return 1; }
+}
+one_line() { [[ $(wc -l <"$tmp/err") == 1 ]] || { echo "  stderr is not one line:"; cat "$tmp/err"; return 1; }; }
+err_has() { grep -q -- "$1" "$tmp/err" || { echo "  stderr lacks '$1': $(cat "$tmp/err")"; return 1; }; }
+out_has() { grep -q -- "$1" "$tmp/out" || { echo "  stdout lacks '$1'"; return 1; }; }
+
+# Solve: JSON with every field of api.md, CSV with the summary on top, the readable summary.
+check "solve json" run 0 solve --rate 100
+check "solve json fields" python3 -c '
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["support_foot"] == "right" and s["frame"] == "support_foot"
+assert len(s["joints"]) == 8 and "waist_roll" in s["joints"]
+n = len(s["samples"]["t"])
+assert n == 76, n
+for k in ("q", "qd", "qdd", "torque", "power", "zmp", "com", "pen"):
+    assert len(s["samples"][k]) == n, k
+assert s["summary"]["converged"] and s["summary"]["residual"] < 1e-9
+' "$tmp/out"
+check "solve csv" run 0 solve --format csv --rate 100 --period 0.8
+check "csv header" out_has '^t,q:right_ankle_pitch,'
+check "csv summary lines" out_has '^# mean_power '
+check "csv rows" test "$(grep -vc '^#' "$tmp/out")" -eq 82  # header + 0.8 s at 100 Hz, both ends
+check "solve summary" run 0 solve --format summary
+check "summary text" out_has 'converged          yes'
+check "solve --out" run 0 solve --rate 50 --out "$tmp/sol.json"
+check "out file written" test -s "$tmp/sol.json"
+
+# Sweep: one row per grid point in grid order.
+check "sweep csv" run 0 sweep --length 0.15:0.25:0.05 --format csv --rate 50
+check "sweep rows" test "$(wc -l <"$tmp/out")" -eq 4
+check "sweep order" bash -c "sed -n 2p '$tmp/out' | grep -q '^0.75,0.15,true' && sed -n 4p '$tmp/out' | grep -q '^0.75,0.25,true'"
+check "sweep json" run 0 sweep --period 0.6:0.8:0.1 --rate 50
+check "sweep json results" python3 -c '
+import json, sys
+r = json.load(open(sys.argv[1]))["results"]
+assert [p["gait"]["step_period"] for p in r] == [0.6, 0.7, 0.8], r
+assert all("summary" in p for p in r)
+' "$tmp/out"
+
+# --help names every flag with its unit and default.
+check "help" run 0 --help
+check "help lists commands" out_has 'sweep'
+check "solve --help" run 0 solve --help
+check "solve help flags" bash -c "grep -q -- '--period S' '$tmp/out' && grep -q 'default: 0.75' '$tmp/out' && grep -q -- '--rate HZ' '$tmp/out'"
+check "sweep --help" run 0 sweep --help
+
+# Bad arguments: exit 2 with one line naming the field and the range.
+check "period out of range" run 2 solve --period 5
+check "period one line" one_line
+check "period message" err_has 'step_period must be between 0.5 and 1.2 s, got 5'
+check "not a number" run 2 solve --length abc
+check "not a number message" err_has 'length'
+check "unknown flag" run 2 solve --frobnicate 1
+check "unknown flag one line" one_line
+check "missing value" run 2 solve --period
+check "bad format" run 2 solve --format xml
+check "unknown command" run 2 fly
+check "no command" run 2
+check "sweep without range" run 2 sweep --period 0.75
+check "sweep bad range" run 2 sweep --length 0.3:0.1:0.05
+echo '[{"until": 0.5, "x": 0.0}, {"until": 0.4, "x": 0.0}, {"until": 1.0, "x": 0.0}]' >"$tmp/bad.json"
+check "bad schedule" run 2 solve --zmp "$tmp/bad.json"
+check "bad schedule names segment" err_has 'zmp_schedule\[1\].until'
+echo '[{"until": 1.0, "x": 0.0, "z": 1}]' >"$tmp/unknown.json"
+check "unknown schedule field" run 2 solve --zmp "$tmp/unknown.json"
+check "unknown schedule field named" err_has 'zmp_schedule\[0\].z'
+echo 'not json' >"$tmp/notjson.json"
+check "schedule not json" run 2 solve --zmp "$tmp/notjson.json"
+check "missing models" run 2 solve --models "$tmp/nowhere"
+
+# Infeasible: the ZMP at the toes for the whole step tips the trunk past its limits: exit 3.
+echo '[{"until": 1.0, "x": 0.07, "y": 0.0}]' >"$tmp/toes.json"
+check "infeasible" run 3 solve --zmp "$tmp/toes.json"
+check "infeasible one line" one_line
+check "infeasible reason" err_has 'trunk leaves its joint limits'
+
+echo "$passed passed, $failed failed"
+((failed == 0))
