@@ -17,7 +17,13 @@ struct ShootingSettings {
                                // (T/6) that the trunk's instability grows an error only a few times
   double fd_step = 1e-6;       // finite-difference perturbation of the initial state (rad, rad/s)
   double coarse_rel_tol = 1e-7;  // integration tolerance while multiple shooting closes its gaps
-  CashKarpSettings integration;  // the final single shooting and the samples
+  // The final single shooting and the samples. rel_tol 1e-9 keeps the integration's own error
+  // on the step's end state (about 6e-10 on the reference gait) below the periodicity tolerance.
+  CashKarpSettings integration = [] {
+    CashKarpSettings s;
+    s.rel_tol = 1e-9;
+    return s;
+  }();
 };
 
 // W: +1 for the pitch joint and its rate (same at both ends), -1 for roll (mirrored).
