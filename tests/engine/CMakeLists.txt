@@ -1,4 +1,4 @@
-bopbop_test(test_cash_karp test_cash_karp.cpp)
+bopbop_test(test_cash_karp test_cash_karp.cpp malloc_counter.cpp)
 
 bopbop_test(test_urdf test_urdf.cpp)
 # models/bopbop.urdf must be exactly what scripts/make_urdf.py writes with its defaults.
@@ -9,3 +9,4 @@ add_test(NAME urdf_generator_matches_committed_file
 bopbop_test(test_dynamics test_dynamics.cpp)
 bopbop_test(test_solver test_solver.cpp)
 bopbop_test(test_leg_motion test_leg_motion.cpp)
+bopbop_test(test_step_on_model test_step_on_model.cpp malloc_counter.cpp)

@@ -7,25 +7,11 @@
 #include <atomic>
 #include <cmath>
 #include <cstddef>
+#include "malloc_counter.hpp"
+
 #include <cstdio>
 #include <limits>
 #include <vector>
-
-// Counts the program's heap allocations, to show that integrate() makes none. With glibc the
-// program's own malloc replaces the C library's for every caller, and both operator new and
-// Eigen's aligned_malloc go through malloc; it forwards to glibc's allocator, so free, realloc
-// and calloc stay glibc's. AddressSanitizer owns malloc itself: there the test is skipped.
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define BOPBOP_COUNT_MALLOC 1
-namespace {
-std::atomic<long> g_mallocs{0};
-}  // namespace
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) noexcept {
-  g_mallocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-#endif
 
 namespace bopbop {
 namespace {
@@ -415,22 +401,19 @@ TEST(CashKarpAllocation, IntegrateDoesNotAllocate) {
     last_t = t;
     sum += q.sum() + qdd.sum();
   };
-#ifndef BOPBOP_COUNT_MALLOC
-  GTEST_SKIP() << "malloc cannot be counted here";
-#else
+  if (!test::kCanCountMallocs) GTEST_SKIP() << "malloc cannot be counted here";
   V10 q = V10::LinSpaced(0.0, 1.0), qd = V10::Zero();
   const double breakpoints[] = {0.2};
   CashKarpStats stats;
-  const long before = g_mallocs.load();
+  const long before = test::malloc_count();
   const CashKarpStatus status = integrate_second_order(accel, 0.0, 0.75, q, qd, 0.01, breakpoints,
                                                        1, observe, CashKarpSettings{}, stats);
-  const long allocations = g_mallocs.load() - before;
+  const long allocations = test::malloc_count() - before;
   ASSERT_EQ(status, CashKarpStatus::ok);
   EXPECT_EQ(allocations, 0);
   EXPECT_EQ(last_t, 0.75);
   EXPECT_TRUE(std::isfinite(sum));
   EXPECT_GT(stats.accepted, 75);
-#endif
 }
 
 }  // namespace
