@@ -23,7 +23,10 @@ find_package(Threads REQUIRED)
 add_library(bopbop_warnings INTERFACE)
 target_compile_options(bopbop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(BOPBOP_SANITIZE)
-  target_compile_options(bopbop_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -Wno-maybe-uninitialized: GCC 12's instrumentation makes that warning fire inside
+  # libstdc++ (std::function in <regex>), not in our code.
+  target_compile_options(bopbop_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   target_link_options(bopbop_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
