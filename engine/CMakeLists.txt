@@ -12,6 +12,10 @@ add_library(bopbop_engine STATIC
   periodic_gait.cpp
   solver.cpp
   solution_io.cpp
+  forward_dynamics.cpp
+  online.cpp
+  world.cpp
+  director.cpp
 )
 target_include_directories(bopbop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_engine

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ struct Frame {
   std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
   double power = 0.0;          // W, required: sum |P_i q̇_i|
   JointValues joint_power{};   // W, P_i q̇_i
-  bool tipping = false;        // the ZMP left the sole: the robot is falling, walking stopped
+  bool tipping = false;        // the ZMP left the sole (or the feet missed the ground): walking stopped
   double speed = 1.0;          // the speed factor in force
   bool paused = false;
 };
@@ -79,19 +80,32 @@ struct SimStatus {
   long step = 0;
   Side support = Side::right;
   bool tipping = false;
+  std::string tipping_reason;              // why the walk stopped (ZMP off the sole, foot struck the ground...)
   double time = 0.0;
   std::shared_ptr<const Solution> gait;    // the gait being walked
   std::shared_ptr<const Solution> next;    // waiting for the next step boundary, if any
 };
 
+// post() when the mailbox already holds kMailboxCapacity commands (a server maps it to 503).
+class MailboxFull : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+constexpr std::size_t kMailboxCapacity = 1024;
+
 class Director {
  public:
   // Starts walking `gait` (solved) from its initial state, right foot on the ground at the origin.
+  // `robot` must outlive the Director. ParameterError for a rate out of range ("display" 1 to
+  // 1000 Hz, "motion" 200 to 20000 Hz, "world" 1 to 10000 Hz) or a gait it cannot walk ("gait").
   Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {});
   ~Director();
 
   // From any thread. Checks ranges (speed 0.1 to 4, push force and duration bounds): throws
-  // ParameterError naming the field before anything is posted.
+  // ParameterError naming the field before anything is posted ("speed", "force", "duration",
+  // "gait"), MailboxFull when the mailbox is full. Each tick takes every urgent command, then
+  // the oldest normal one (paper 3.2: "executes a command from the list of ready-to-execute
+  // commands").
   void post(Command command);
 
   // One display tick: take the mailbox, advance the Drawer's watch by 1/display, run the motion

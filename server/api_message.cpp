@@ -1,5 +1,6 @@
 #include "api_message.hpp"
 
+#include "director.hpp"
 #include "solver.hpp"
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,8 @@ ApiResponse response_for_exception(std::exception_ptr error) {
     return error_response(ApiError(400, "invalid_parameter", e.what(), e.field()));
   } catch (const InfeasibleGait& e) {
     return error_response(ApiError(422, "infeasible", e.what()));
+  } catch (const MailboxFull& e) {
+    return error_response(ApiError(503, "mailbox_full", e.what()));
   } catch (const std::exception& e) {
     return error_response(ApiError(500, "internal_error", e.what()));
   }

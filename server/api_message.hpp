@@ -49,7 +49,7 @@ ApiResponse json_response(int status, const nlohmann::json& body);
 ApiResponse error_response(const ApiError& error);
 
 // The answer to whatever a handler threw: ApiError as it says, ParameterError 400,
-// InfeasibleGait 422, anything else 500.
+// InfeasibleGait 422, a full Director mailbox 503, anything else 500.
 ApiResponse response_for_exception(std::exception_ptr error);
 
 }  // namespace bopbop::server

@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "serve.hpp"
 #include "solution_io.hpp"
 #include "sweep_runner.hpp"
 #include "urdf.hpp"
@@ -231,6 +232,26 @@ const std::vector<CommandEntry>& commands() {
          kOutFlag,
          kModelsFlag}},
        run_sweep_command},
+      {{"walk",
+        "Walk the gait live (the online dynamics under the Director) and write every frame; exit 4 if it tips.",
+        {{"steps", "N", "steps to walk (1 to 100000)", "4"},
+         {"format", "csv|json", "csv: one row per frame; json: JSON Lines, the WebSocket's hello then state frames", "csv"},
+         {"period", "S", "step period, seconds (0.5 to 1.2)", "0.75"},
+         {"length", "M", "step length, metres (0.05 to 0.34)", "0.204"},
+         kZmpFlag,
+         {"rate-display", "HZ", "frames per simulated second (1 to 1000)", "60"},
+         {"rate-motion", "HZ", "forward-dynamics steps per simulated second (200 to 20000)", "1000"},
+         {"rate-world", "HZ", "BopBop World's cycles per simulated second (1 to 10000)", "100"},
+         kOutFlag,
+         kModelsFlag}},
+       run_walk},
+      {{"figures",
+        "Reproduce the paper's Figures 4 to 7: both sweeps, their CSV and JSON, PNG and SVG plots (gnuplot).",
+        {{"out", "DIR", "folder to write the figures into, created if missing (required)", ""},
+         {"jobs", "N", "worker threads and gnuplot processes, 0 for every core", "0"},
+         kModelsFlag}},
+       run_figures_command},
+      serve_command(),
   };
   return list;
 }

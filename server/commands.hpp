@@ -14,7 +14,13 @@ struct CommandEntry {
 
 const std::vector<CommandEntry>& commands();
 
-// Exit statuses (api.md).
-constexpr int kExitOk = 0, kExitUsage = 2, kExitInfeasible = 3;
+// `bopbop figures` (figures_command.cpp): the paper's Figures 4 to 7 as data and images.
+int run_figures_command(const cli::Arguments& args);
+
+// `bopbop walk` (walk.cpp): the live walk's frames, written without a browser.
+int run_walk(const cli::Arguments& args);
+
+// Exit statuses (api.md; kExitTipped: `bopbop walk` when the robot tips).
+constexpr int kExitOk = 0, kExitUsage = 2, kExitInfeasible = 3, kExitTipped = 4;
 
 }  // namespace bopbop

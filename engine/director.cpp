@@ -1,0 +1,333 @@
+#include "director.hpp"
+
+#include "online.hpp"
+#include "world.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace bopbop {
+
+namespace {
+
+// The Producer's clocks. CPU time is the loop thread's (CLOCK_THREAD_CPUTIME_ID), so that the
+// modules are charged for their work and not for time the thread spends descheduled; reading it
+// is a system call (2 us on a virtual machine), so a tick reads it twice, at its start and end,
+// and shares the difference between the modules in proportion to their steady-clock time.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void check_rate(const char* field, double rate, Range range) {
+  if (range.contains(rate)) return;
+  std::ostringstream out;
+  out << "the " << field << " rate must be between " << range.min << " and " << range.max << " Hz, got " << rate;
+  throw ParameterError(field, out.str());
+}
+
+void check_command(const Command& c) {
+  std::ostringstream out;
+  switch (c.kind) {
+    case Command::speed:
+      if (c.speed_factor >= 0.1 && c.speed_factor <= 4.0) return;
+      out << "the speed factor must be between 0.1 and 4, got " << c.speed_factor;
+      throw ParameterError("speed", out.str());
+    case Command::push: {
+      const double f = std::hypot(c.force[0], c.force[1], c.force[2]);
+      if (!(f <= kMaxPushForce)) {
+        out << "the push force must be at most " << kMaxPushForce << " N, got " << f << " N";
+        throw ParameterError("force", out.str());
+      }
+      if (!(c.duration > 0.0 && c.duration <= kMaxPushDuration)) {
+        out << "the push duration must be more than 0 and at most " << kMaxPushDuration << " s, got " << c.duration;
+        throw ParameterError("duration", out.str());
+      }
+      return;
+    }
+    case Command::set_gait: {
+      const Nominal walkable(c.gait);  // throws ParameterError("gait") for one that cannot be walked
+      (void)walkable;
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+// The world pose of a link as a frame carries it: position and unit quaternion (w, x, y, z).
+LinkPose link_pose_of(const Pose& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  const Vec3& p = pose.translation();
+  return {{p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
+}
+
+std::array<double, 3> array_of(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+// The Writer's mailbox (paper 3.1-3.2): commands posted from any thread, filed as urgent or
+// normal; the loop takes every urgent one first, then one normal one per tick.
+class Mailbox {
+ public:
+  void post(Command command) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (urgent_.size() + normal_.size() >= kMailboxCapacity)
+      throw MailboxFull("the Director's mailbox is full: try again later");
+    (command.urgent() ? urgent_ : normal_).push_back(std::move(command));
+  }
+  // The next command for this tick, if any: urgent ones while there are, then one normal one.
+  bool take(Command& out, bool normal_taken) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::deque<Command>& from = !urgent_.empty() ? urgent_ : normal_;
+    if (from.empty() || (&from == &normal_ && normal_taken)) return false;
+    out = std::move(from.front());
+    from.pop_front();
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::deque<Command> urgent_, normal_;
+};
+
+struct Director::Impl {
+  Impl(const Robot& r, std::shared_ptr<const Solution> gait, DirectorRates rates_in)
+      : robot(r), rates(rates_in), motion(r.model, ground, std::move(gait), motion_settings(rates_in)) {
+    frame.links.resize(robot.model.links.size());
+    poses.resize(robot.model.links.size());
+    pen_link = pen_index(robot.model);
+    publish();
+  }
+
+  static OnlineSettings motion_settings(const DirectorRates& rates) {
+    check_rate("display", rates.display, kDisplayRate);
+    check_rate("motion", rates.motion, OnlineSettings::kRate);
+    check_rate("world", rates.world, kWorldRate);
+    OnlineSettings s;
+    s.rate = rates.motion;
+    return s;
+  }
+  static int pen_index(const Model& model) {
+    for (std::size_t l = 0; l < model.links.size(); ++l)
+      if (model.links[l].name == "pen") return static_cast<int>(l);
+    return -1;
+  }
+
+  void take_mail();
+  void execute(const Command& c);
+  std::array<double, 2> run_modules();
+  void world_cycle();
+  void draw();
+  void publish();
+
+  static constexpr Range kDisplayRate{1.0, 1000.0}, kWorldRate{1.0, 10000.0};
+
+  const Robot& robot;
+  const DirectorRates rates;
+  const FlatGround ground;
+  MotionCoordinator motion;
+  Mailbox mailbox;
+  int pen_link = -1;
+
+  // The three watches, as cycle counts since the start or the last reset: watch = cycles / rate.
+  long drawer_watch = 0, motion_watch = 0, world_watch = 0;
+  bool paused = false;
+  double speed = 1.0;
+  GroundContact contact;
+  Frame frame;
+  std::vector<Pose> poses;
+  long frames = 0;  // since the start or the last reset
+  ProducerStats producer;
+
+  mutable std::mutex shared_mutex;  // guards the two snapshots below
+  ProducerStats shared_stats;
+  SimStatus shared_status;
+};
+
+void Director::Impl::take_mail() {
+  Command c;
+  bool normal_taken = false;
+  while (mailbox.take(c, normal_taken)) {
+    normal_taken = normal_taken || !c.urgent();
+    execute(c);
+  }
+}
+
+void Director::Impl::execute(const Command& c) {
+  ++producer.commands;
+  switch (c.kind) {
+    case Command::set_gait:
+      motion.set_gait(c.gait);  // taken at the next step boundary
+      ++producer.solves;
+      producer.last_solve_time = c.gait->summary.solve_time;
+      producer.mean_solve_time += (producer.last_solve_time - producer.mean_solve_time) / static_cast<double>(producer.solves);
+      break;
+    case Command::pause: paused = true; break;
+    case Command::resume: paused = false; break;
+    case Command::speed: speed = c.speed_factor; break;
+    case Command::push: motion.push(Vec3(c.force[0], c.force[1], c.force[2]), c.duration); break;
+    case Command::reset:
+      motion.reset();
+      drawer_watch = motion_watch = world_watch = 0;
+      frames = 0;
+      contact = GroundContact{};
+      break;
+  }
+}
+
+// Paper 3.2: the Drawer's watch first, then the Motion Coordinator until its watch is at least
+// the Drawer's, then BopBop World likewise. Watches compare as cycles_m / rate_m >= cycles_d /
+// rate_d, cross-multiplied: exact in doubles for integer rates, so that each simulated second
+// holds exactly `rate` cycles of every module. Returns the steady-clock time of the motion's and
+// the world's cycles (s).
+std::array<double, 2> Director::Impl::run_modules() {
+  const double t0 = wall_seconds();
+  if (!paused) ++drawer_watch;
+  const double drawer = static_cast<double>(drawer_watch);
+  while (static_cast<double>(motion_watch) * rates.display < drawer * rates.motion) {
+    motion.cycle();
+    ++motion_watch;
+    ++producer.motion.cycles;
+  }
+  const double t1 = wall_seconds();
+  while (static_cast<double>(world_watch) * rates.display < drawer * rates.world) {
+    world_cycle();
+    ++world_watch;
+    ++producer.world.cycles;
+  }
+  return {t1 - t0, wall_seconds() - t1};
+}
+
+// BopBop World's cycle: the ground under both soles. A swing foot deeper in the ground than
+// kStumbleDepth has struck it, and the walk stops there.
+void Director::Impl::world_cycle() {
+  if (motion.fallen()) return;
+  const Side support = motion.support();
+  contact = ground_contact(ground, motion.sole_corners(support), motion.sole_corners(other(support)));
+  if (contact.swing_clearance >= -kStumbleDepth) return;
+  std::ostringstream why;
+  why << "the " << side_name(other(support)) << " foot struck the " << ground.name() << ", "
+      << -contact.swing_clearance * 1000.0 << " mm deep, at t = " << motion.time() << " s";
+  motion.stop(why.str());
+}
+
+// The Drawer's cycle: one frame of everything a viewer draws (api.md), no kinematics left to do.
+void Director::Impl::draw() {
+  motion.world_poses(poses);
+  Frame& f = frame;
+  f.index = frames++;
+  f.time = motion.time();
+  f.step = motion.step();
+  f.support = motion.support();
+  const VecA& q = motion.q();
+  const VecA& qd = motion.qd();
+  const VecA& P = motion.torque();
+  f.power = 0.0;
+  for (int j = 0; j < kActuated; ++j) {
+    f.q[j] = q[j];
+    f.joint_power[j] = P[j] * qd[j];  // p_i = P_i q̇_i
+    f.power += std::abs(f.joint_power[j]);
+  }
+  for (std::size_t l = 0; l < poses.size(); ++l) f.links[l] = link_pose_of(poses[l]);
+  f.zmp = array_of(motion.zmp_world());
+  f.com = array_of(motion.com_world());
+  f.pen = pen_link >= 0 ? array_of(poses[pen_link].translation())
+                        : array_of(poses[robot.model.pen_link] * robot.model.pen.translation());
+  f.tipping = motion.fallen();
+  f.speed = speed;
+  f.paused = paused;
+}
+
+void Director::Impl::publish() {
+  producer.drawer.watch = static_cast<double>(drawer_watch) / rates.display;
+  producer.motion.watch = static_cast<double>(motion_watch) / rates.motion;
+  producer.world.watch = static_cast<double>(world_watch) / rates.world;
+  std::lock_guard<std::mutex> lock(shared_mutex);
+  const long overruns = shared_stats.overruns;  // run() counts them there
+  shared_stats = producer;
+  shared_stats.overruns = overruns;
+  SimStatus& s = shared_status;
+  s.paused = paused;
+  s.speed = speed;
+  s.step = motion.step();
+  s.support = motion.support();
+  if (s.tipping != motion.fallen()) s.tipping_reason = motion.reason();  // copied only when it changes
+  s.tipping = motion.fallen();
+  s.time = motion.time();
+  if (s.gait != motion.gait()) s.gait = motion.gait();
+  s.next = motion.next_gait();
+}
+
+Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates)
+    : impl_(std::make_unique<Impl>(robot, std::move(gait), rates)) {}
+
+Director::~Director() = default;
+
+void Director::post(Command command) {
+  check_command(command);
+  impl_->mailbox.post(std::move(command));
+}
+
+const Frame& Director::tick() {
+  Impl& s = *impl_;
+  const double cpu0 = thread_cpu_seconds(), wall0 = wall_seconds();
+  s.take_mail();
+  const std::array<double, 2> modules = s.run_modules();
+  s.draw();
+  ++s.producer.ticks;
+  ++s.producer.drawer.cycles;
+  // The tick's CPU time, shared by steady-clock time: the Drawer's share is the mailbox and the frame.
+  const double cpu = thread_cpu_seconds() - cpu0, wall = wall_seconds() - wall0;
+  const double motion = wall > 0.0 ? cpu * modules[0] / wall : 0.0, world = wall > 0.0 ? cpu * modules[1] / wall : 0.0;
+  s.producer.motion.cpu_seconds += motion;
+  s.producer.world.cpu_seconds += world;
+  s.producer.drawer.cpu_seconds += std::max(0.0, cpu - motion - world);
+  s.publish();
+  return s.frame;
+}
+
+void Director::run(const std::atomic<bool>& stop, const std::function<void(const Frame&)>& on_frame) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point deadline = Clock::now();
+  while (!stop.load()) {
+    const Frame& f = tick();
+    if (on_frame) on_frame(f);
+    // One display period of simulated time takes 1 / (display * speed) of wall time.
+    deadline += std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / (impl_->rates.display * impl_->speed)));
+    const Clock::time_point now = Clock::now();
+    if (now > deadline) {  // late: counted, and the schedule restarts from now rather than catching up
+      std::lock_guard<std::mutex> lock(impl_->shared_mutex);
+      ++impl_->shared_stats.overruns;
+      deadline = now;
+    } else {
+      std::this_thread::sleep_until(deadline);
+    }
+  }
+}
+
+SimStatus Director::status() const {
+  std::lock_guard<std::mutex> lock(impl_->shared_mutex);
+  return impl_->shared_status;
+}
+
+ProducerStats Director::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->shared_mutex);
+  return impl_->shared_stats;
+}
+
+const DirectorRates& Director::rates() const { return impl_->rates; }
+
+}  // namespace bopbop

@@ -1,0 +1,109 @@
+// `bopbop figures`: the paper's section 4 (Figures 4 to 7) from one command. Solve both sweeps,
+// write the data and the scripts, draw with gnuplot, then say what each claim comes to.
+#include "commands.hpp"
+#include "figure_files.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+namespace bopbop {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// On a terminal: a bar over the gaits of both sweeps, then the drawing stage. Nothing otherwise,
+// so that logs and pipes get only the results.
+class FiguresProgress {
+ public:
+  explicit FiguresProgress(bool enabled) : enabled_(enabled) {}
+  void gaits(int done, int total) {  // from the sweep's workers
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const int width = 40, filled = width * done / total;
+    std::fprintf(stderr, "\rsolving   [%s%s] %d/%d gaits", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
+    if (done == total) std::fprintf(stderr, "\n");
+  }
+  void stage(const std::string& what) {
+    if (enabled_) std::fprintf(stderr, "%s\n", what.c_str());
+  }
+
+ private:
+  bool enabled_;
+  std::mutex mutex_;
+};
+
+Robot load(const cli::Arguments& args) {
+  try {
+    return load_robot(args.text("models"));
+  } catch (const std::exception& e) {
+    throw cli::UsageError(e.what());
+  }
+}
+
+// Before any work, so that a bad --out costs nothing.
+std::string output_folder(const cli::Arguments& args) {
+  if (!args.has("out")) throw cli::UsageError("--out DIR is required: the folder the figures are written to");
+  const std::string dir = args.text("out");
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) throw cli::UsageError("--out: cannot create folder " + dir);
+  return dir;
+}
+
+void print_claims(const std::vector<Claim>& claims, std::ostream& out) {
+  out << "The paper's section 4 in BopBop (claims.csv; docs/results.md explains):\n";
+  for (const Claim& c : claims) {
+    out << "  Figure " << c.figure << ": " << verdict_name(c.verdict) << ". Paper: " << c.paper << ".\n";
+    out << "            BopBop: " << c.bopbop << ".\n";
+  }
+}
+
+void report_infeasible(const FigureStudy& study) {
+  for (const SweepResult& r : study.infeasible)
+    std::cerr << "bopbop figures: no gait at T = " << r.gait.step_period << " s, L = " << r.gait.step_length
+              << " m, left out of the figures: " << r.error_message << "\n";
+}
+
+}  // namespace
+
+int run_figures_command(const cli::Arguments& args) {
+  const std::string dir = output_folder(args);
+  const int jobs = args.integer("jobs", 0, 256);
+  const Robot robot = load(args);
+  FiguresProgress progress(isatty(STDERR_FILENO) != 0);
+
+  const Clock::time_point start = Clock::now();
+  FigureSettings settings = paper_figure_settings();
+  settings.threads = jobs;
+  settings.progress = [&progress](int done, int total) { progress.gaits(done, total); };
+  const FigureStudy study = compute_figure_study(robot, settings);
+  const double solve_seconds = seconds_since(start);
+  report_infeasible(study);
+  const std::vector<Claim> claims = read_claims(study);
+
+  const Clock::time_point drawing = Clock::now();
+  try {
+    const FigureFiles files = write_figure_files(study, claims, robot.model, dir);
+    progress.stage("drawing   Figures 4 to 7 with gnuplot (PNG and SVG)");
+    const std::vector<std::string> images = draw_figures(dir, files.scripts, jobs);
+    print_claims(claims, std::cout);
+    std::printf("Solved %zu gaits in %.2f s; wrote %zu data files and scripts and drew %zu images in %.2f s, into %s\n",
+                study.by_period.points.size() + study.by_length.points.size(), solve_seconds,
+                files.data.size() + files.scripts.size(), images.size(), seconds_since(drawing), dir.c_str());
+  } catch (const std::runtime_error& e) {
+    std::cerr << "bopbop figures: " << e.what() << "\n";
+    return 1;  // not a usage error nor an infeasible gait: the tools or the disk failed
+  }
+  return kExitOk;
+}
+
+}  // namespace bopbop

@@ -1,0 +1,3 @@
+# The front end in Debian's chromium against the real server (tests/web/run.sh).
+add_test(NAME web COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:bopbop>)
+set_tests_properties(web PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -1,0 +1,276 @@
+// BopBop's front end in a real browser against the real server (issue 5). One server and one
+// browser for the file; the tests run in order and each leaves the page as it found it.
+import assert from 'node:assert/strict';
+import { copyFileSync, existsSync, readdirSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import {
+  api, artifacts, launchBrowser, openPage, pagePolicy, pixelTools, robotDrawn, root, screenshot, startServer, until, webDir,
+} from './harness.mjs';
+
+describe('BopBop in the browser', () => {
+  let server, browser, page, errors, pixels;
+
+  before(async () => {
+    server = await startServer();
+    browser = await launchBrowser();
+    pixels = await pixelTools(browser.context);
+    ({ page, errors } = await openPage(browser.context, server.url));
+  });
+
+  after(async () => {
+    await browser?.close();
+    await server?.stop();
+    server?.removeData();
+  });
+
+  const hudTime = async () => Number(await page.locator('#hud-time').textContent());
+  const canvasShot = async (name) => {
+    await page.waitForTimeout(150);  // a frame or two to draw the last change
+    return screenshot(page.locator('#scene'), name);
+  };
+
+  test('the page loads and draws the robot with no console errors', async () => {
+    await robotDrawn(page);
+    await page.waitForTimeout(2000);
+    assert.deepEqual(errors, []);
+    assert.equal(await page.locator('#connection').getAttribute('data-state'), 'open');
+  });
+
+  test('the page runs under its own strict policy: no inline script or style, nothing from elsewhere', () => {
+    const { policy, importMapHash } = pagePolicy();
+    assert.match(policy, /default-src 'self'/);
+    assert.match(policy, /style-src 'self'(;|$)/);
+    assert.ok(policy.includes(`script-src 'self' ${importMapHash};`), `script-src allows the import map by its hash ${importMapHash}`);
+    assert.doesNotMatch(policy, /unsafe-(inline|eval)/);
+  });
+
+  test('index.html asks for every module up front, and each exists', () => {
+    const html = readFileSync(path.join(webDir, 'index.html'), 'utf8');
+    const preloaded = [...html.matchAll(/<link rel="modulepreload" href="([^"]+)">/g)].map((m) => m[1]);
+    const modules = readdirSync(webDir).filter((f) => f.endsWith('.js') && f !== 'main.js');
+    assert.deepEqual(modules.filter((m) => !preloaded.includes(m)), [], 'modules missing from the modulepreload list');
+    for (const href of preloaded) assert.ok(existsSync(path.join(webDir, href)), `${href} exists`);
+  });
+
+  test('the canvas shows the robot', async () => {
+    const shot = await canvasShot('robot');
+    const blue = await pixels.trunkPixels(shot);
+    assert.ok(blue > 1000, `trunk-coloured pixels: ${blue}; the empty scene has none`);
+  });
+
+  test('frames arrive and the robot moves', async () => {
+    const t0 = await hudTime();
+    const before = await canvasShot('moving-1');
+    await page.waitForTimeout(1000);
+    const t1 = await hudTime();
+    const later = await canvasShot('moving-2');
+    assert.ok(t1 > t0 + 0.5, `simulation time went from ${t0} to ${t1} s`);
+    const { differing } = await pixels.differ(before, later);
+    assert.ok(differing > 500, `pixels changed: ${differing}`);
+  });
+
+  test('frames make no three.js objects: poses are copied into the ones built at start', async () => {
+    const { made, frames } = await page.evaluate(async () => {
+      // The page's own three (the import map gives the same module), whose ids count every
+      // Object3D, BufferGeometry and Material made since it loaded.
+      const THREE = await import('three');
+      const ids = () => [new THREE.Object3D().id, new THREE.BufferGeometry().id, new THREE.MeshBasicMaterial().id];
+      const before = ids(), count = globalThis.bopbop.metrics().apply.count;
+      await new Promise((resolve) => setTimeout(resolve, 1500));
+      const after = ids();
+      return { made: after.map((id, i) => id - before[i] - 1), frames: globalThis.bopbop.metrics().apply.count - count };
+    });
+    assert.ok(frames > 30, `frames applied meanwhile: ${frames}`);
+    assert.deepEqual(made, [0, 0, 0], 'Object3D, BufferGeometry and Material made during the frames');
+  });
+
+  test('switching camera changes the view, and a reload keeps it', async () => {
+    const follow = await canvasShot('camera-follow');
+    await page.locator('#scene').focus();
+    await page.keyboard.press('3');
+    assert.equal(await page.locator('[data-camera="side"]').getAttribute('aria-pressed'), 'true');
+    const side = await canvasShot('camera-side');
+    const { differing, total } = await pixels.differ(follow, side);
+    assert.ok(differing > 0.05 * total, `pixels changed: ${differing} of ${total}`);
+    await page.locator('[data-camera="top"]').click();
+    const top = await canvasShot('camera-top');
+    assert.ok((await pixels.differ(side, top)).differing > 0.05 * total);
+
+    await page.reload();
+    await robotDrawn(page);
+    assert.equal(await page.locator('[data-camera="top"]').getAttribute('aria-pressed'), 'true');
+    await page.locator('[data-camera="follow"]').click();
+  });
+
+  test('a gait applied through the controls reaches GET /api/gait', async () => {
+    await page.locator('#period-number').fill('0.8');
+    await page.locator('#gait-apply').click();
+    await until(async () => /Solved/.test(await page.locator('#gait-status').textContent()), { timeout: 20000, message: 'the solve' });
+    await until(async () => (await api(server, 'GET', '/api/gait')).body.gait.step_period === 0.8,
+      { timeout: 10000, message: 'the gait to be walked' });
+    await until(async () => (await page.locator('#summary-list').textContent()).includes('0.800 s'), { message: 'the summary' });
+  });
+
+  test('a bad value shows the server\'s error next to its field, and the walk goes on', async () => {
+    const refused = await api(server, 'PUT', '/api/gait', { step_period: -1 });
+    assert.equal(refused.status, 400);
+    await page.locator('#period-number').fill('-1');
+    await page.locator('#gait-apply').click();
+    const slot = page.locator('[data-field="step_period"] .error');
+    await until(async () => (await slot.textContent()) === refused.body.error.message, { message: 'the error text' });
+    assert.equal(await page.locator('#period-number').getAttribute('aria-invalid'), 'true');
+
+    // A ZMP point off the sole names its row.
+    await page.locator('#gait-revert').click();
+    await page.locator('#zmp-rows tr:nth-child(2) input[data-key="x"]').fill('0.5');
+    await page.locator('#gait-apply').click();
+    const zmpSlot = page.locator('[data-field="zmp_schedule"] .error');
+    await until(async () => /zmp_schedule\[1\]/.test(await zmpSlot.textContent()), { message: 'the ZMP error' });
+
+    const t0 = await hudTime();
+    await page.waitForTimeout(500);
+    assert.ok(await hudTime() > t0, 'the robot keeps walking');
+    assert.equal((await api(server, 'GET', '/api/gait')).body.gait.step_period, 0.8);
+    await page.locator('#gait-revert').click();
+    assert.equal(await zmpSlot.textContent(), '');
+    await screenshot(page, 'error-shown');
+  });
+
+  test('an infeasible gait says why, and the robot keeps walking the old one', async () => {
+    // One ZMP point far forward and inwards: the trunk would have to leave its joint limits.
+    const rows = page.locator('#zmp-rows tr');
+    await page.getByRole('button', { name: 'Remove ZMP row 1' }).click();
+    await page.getByRole('button', { name: 'Remove ZMP row 1' }).click();
+    assert.equal(await rows.count(), 1);
+    await page.getByLabel('ZMP row 1 x').fill('0.07');
+    await page.getByLabel('ZMP row 1 y').fill('0.025');
+    await page.locator('#gait-apply').click();
+    const general = page.locator('#gait-form .error[data-field=""]');
+    await until(async () => /no periodic gait: .*joint limits.*keeps walking the previous gait/.test(await general.textContent()),
+      { timeout: 20000, message: 'the infeasible message' });
+    const t0 = await hudTime();
+    await page.waitForTimeout(500);
+    assert.ok(await hudTime() > t0, 'the robot keeps walking');
+    const { body } = await api(server, 'GET', '/api/gait');
+    assert.equal(body.gait.zmp_schedule.length, 3);
+    assert.equal(body.pending, null);
+    await screenshot(page, 'infeasible');
+    await page.locator('#gait-revert').click();
+    assert.equal(await rows.count(), 3);
+  });
+
+  test('the plot updates', async () => {
+    const plot = page.locator('#plot-total canvas');
+    const first = await screenshot(plot, 'plot-1');
+    const drawn = (await page.evaluate(() => globalThis.bopbop.metrics().plots.count));
+    await page.waitForTimeout(1000);
+    const second = await screenshot(plot, 'plot-2');
+    assert.ok((await pixels.differ(first, second)).differing > 100);
+    assert.ok((await page.evaluate(() => globalThis.bopbop.metrics().plots.count)) > drawn + 10);
+  });
+
+  test('pause, speed and resume reach the simulation', async () => {
+    await page.locator('#sim-pause').click();
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.paused === true, { message: 'paused' });
+    await until(async () => (await page.locator('#sim-pause').textContent()) === 'Resume', { message: 'the Resume label' });
+    const t0 = await hudTime();
+    await page.waitForTimeout(400);
+    assert.equal(await hudTime(), t0);
+    await page.locator('#speed-number').fill('2');
+    await page.locator('#speed-number').press('Enter');
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.speed === 2, { message: 'speed 2' });
+    await page.locator('#speed-number').fill('9');
+    await page.locator('#speed-number').press('Enter');
+    await until(async () => /speed/.test(await page.locator('[data-field="speed"] .error').textContent()), { message: 'the speed error' });
+    await page.locator('#sim-pause').click();
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.paused === false, { message: 'resumed' });
+    await page.locator('#speed-number').fill('1');
+    await page.locator('#speed-number').press('Enter');
+  });
+
+  test('a hard push tips the robot, the page says why, and reset walks again', async () => {
+    await page.locator('#push-y').fill('300');
+    await page.locator('#push-duration').fill('0.2');
+    await page.locator('#push').click();
+    const banner = page.locator('#tipping');
+    await until(async () => banner.isVisible(), { timeout: 10000, message: 'the tipping banner' });
+    await until(async () => /ZMP left the (right|left) sole/.test(await banner.textContent()), { message: 'the reason' });
+    await screenshot(page, 'tipping');
+    await page.locator('#sim-reset').click();
+    await until(async () => !(await banner.isVisible()), { message: 'the walk to restart' });
+    assert.ok(await hudTime() < 5, 'reset goes back to the start of the gait');
+    await page.locator('#push-y').fill('10');
+    await page.locator('#push-duration').fill('0.1');
+  });
+
+  test('a preset is saved and listed', async () => {
+    await page.locator('#preset-name').fill('web_test');
+    await page.locator('#preset-save').click();
+    await until(async () => (await page.locator('#preset-select option').allTextContents()).includes('web_test'), { message: 'the preset listed' });
+    const { body } = await api(server, 'GET', '/api/presets/web_test');
+    assert.equal(body.gait.step_period, 0.8);
+    await page.locator('#period-number').fill('0.9');
+    await page.locator('#preset-select').selectOption('web_test');
+    await page.locator('#preset-load').click();
+    await until(async () => (await page.locator('#period-number').inputValue()) === '0.8', { message: 'the preset in the form' });
+    assert.match(await page.locator('#gait-status').textContent(), /Apply to walk it/);
+  });
+
+  test('every control is labelled and the page fits a laptop and a 1920x1080 screen', async () => {
+    const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select, button, canvas[tabindex]')]
+      .filter((el) => !(el.labels?.length || el.getAttribute('aria-label') || el.textContent.trim()))
+      .map((el) => el.outerHTML));
+    assert.deepEqual(unlabelled, []);
+    for (const [width, height] of [[1366, 768], [1920, 1080]]) {
+      await page.setViewportSize({ width, height });
+      await page.waitForTimeout(300);
+      const fit = await page.evaluate(() => {
+        const canvas = document.getElementById('scene').getBoundingClientRect();
+        const apply = document.getElementById('gait-apply').getBoundingClientRect();
+        return { overflow: document.documentElement.scrollWidth > innerWidth, canvas: [canvas.width, canvas.height], applyVisible: apply.bottom <= innerHeight };
+      });
+      assert.equal(fit.overflow, false, `no horizontal scrolling at ${width}x${height}`);
+      assert.ok(fit.canvas[0] > 700 && fit.canvas[1] > 350, `3D view ${fit.canvas} at ${width}x${height}`);
+      assert.ok(fit.applyVisible, `Apply in view at ${width}x${height}`);
+      await screenshot(page, `page-${width}x${height}`);
+    }
+    copyFileSync(path.join(artifacts, 'page-1920x1080.png'), path.join(root, 'docs', 'screenshot.png'));
+    await page.setViewportSize({ width: 1600, height: 900 });
+  });
+
+  test('a sweep runs and plots', async () => {
+    await page.locator('#tab-analysis').click();
+    await page.locator('#sweep-parameter').selectOption('step_length');
+    await page.locator('#sweep-from').fill('0.18');
+    await page.locator('#sweep-to').fill('0.22');
+    await page.locator('#sweep-step').fill('0.02');
+    await page.locator('#sweep-run').click();
+    await until(async () => /^(Done|Cancelled)/.test(await page.locator('#sweep-status').textContent()), { timeout: 60000, message: 'the sweep' });
+    assert.match(await page.locator('#sweep-status').textContent(), /^Done: 3 gaits solved/);
+    assert.equal(await page.locator('#sweep-progress').evaluate((p) => [p.value, p.max].join('/')), '3/3');
+    await until(async () => (await page.locator('#pen-paths canvas').count()) === 3, { timeout: 30000, message: 'the pen paths' });
+    assert.equal(await page.locator('#plot-sweep canvas').count(), 1);
+    await screenshot(page, 'analysis');
+    await page.locator('#tab-live').click();
+  });
+
+  test('the page reconnects after a server restart and keeps its camera', async () => {
+    await page.locator('[data-camera="side"]').click();
+    const { port, dataDir } = server;
+    const oldTime = await hudTime();
+    await server.stop();
+    const indicator = page.locator('#connection');
+    await until(async () => (await indicator.getAttribute('data-state')) === 'reconnecting', { message: 'the page to notice' });
+    await screenshot(page, 'disconnected');
+    server = await startServer({ port, data: dataDir });
+    await until(async () => (await indicator.getAttribute('data-state')) === 'open', { timeout: 20000, message: 'the reconnection' });
+    // The new server walks from its own start: its frames show an earlier time.
+    await until(async () => (await hudTime()) < oldTime, { message: 'frames of the new server' });
+    const t0 = await hudTime();
+    await page.waitForTimeout(600);
+    assert.ok(await hudTime() > t0, 'frames flow again');
+    assert.equal(await page.locator('[data-camera="side"]').getAttribute('aria-pressed'), 'true');
+    await page.locator('[data-camera="follow"]').click();
+  });
+});

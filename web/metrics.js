@@ -1,0 +1,43 @@
+// What the page costs, measured where it is spent: the time from opening the page to the first
+// drawn robot, and per state frame the cost of applying it (parse, poses, marks, plot buffers)
+// and of redrawing the plots. Read in the browser as bopbop.metrics() (docs/performance.md).
+
+const KEPT = 600;  // the last 10 s at 60 Hz
+
+class Samples {
+  constructor() {
+    this.values = new Float64Array(KEPT);
+    this.count = 0;
+  }
+
+  add(value) {
+    this.values[this.count % KEPT] = value;
+    this.count += 1;
+  }
+
+  summary() {
+    const n = Math.min(this.count, KEPT);
+    const sorted = Array.from(this.values.subarray(0, n)).sort((a, b) => a - b);
+    const at = (q) => (n ? sorted[Math.min(n - 1, Math.floor(q * n))] : NaN);
+    return { count: this.count, mean: n ? sorted.reduce((a, b) => a + b, 0) / n : NaN, p50: at(0.5), p95: at(0.95), max: n ? sorted[n - 1] : NaN };
+  }
+}
+
+export class Metrics {
+  constructor() {
+    this.firstRobot = NaN;  // ms since navigation start
+    this.apply = new Samples();
+    this.plots = new Samples();
+    this.render = new Samples();
+  }
+
+  robotDrawn() {
+    if (!Number.isNaN(this.firstRobot)) return;
+    this.firstRobot = performance.now();
+    performance.mark('bopbop:first-robot');
+  }
+
+  summary() {
+    return { firstRobot: this.firstRobot, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary() };
+  }
+}

@@ -1,0 +1,57 @@
+// Saved gait parameters (GET/PUT/DELETE /api/presets): load one into the gait form, save the
+// form under a name, delete one. Presets live on the server's disk, shared by every page.
+import * as api from './api.js';
+import { clearErrors, showError } from './errors.js';
+
+export class Presets {
+  constructor(section, gaitControls) {
+    this.section = section;
+    this.gait = gaitControls;
+    this.select = section.querySelector('#preset-select');
+    this.name = section.querySelector('#preset-name');
+    section.querySelector('#preset-load').addEventListener('click', () => this.run(() => this.load()));
+    section.querySelector('#preset-save').addEventListener('click', () => this.run(() => this.save()));
+    section.querySelector('#preset-delete').addEventListener('click', () => this.run(() => this.remove()));
+  }
+
+  async run(action) {
+    clearErrors(this.section);
+    try {
+      await action();
+    } catch (error) {
+      showError(this.section, error);
+    }
+  }
+
+  async refresh(selected = this.select.value) {
+    const { presets } = await api.get('/api/presets');
+    const options = presets.map(({ name }) => new Option(name, name, false, name === selected));
+    if (options.length === 0) options.push(new Option('(none saved)', '', true, true));
+    this.select.replaceChildren(...options);
+  }
+
+  path(name) {
+    return `/api/presets/${encodeURIComponent(name)}`;
+  }
+
+  async load() {
+    if (!this.select.value) return;
+    const { name, gait } = await api.get(this.path(this.select.value));
+    this.gait.fill(gait);
+    this.gait.dirty = true;  // loaded, not walked: Apply walks it
+    this.gait.setStatus(`Preset ${name} loaded into the form: Apply to walk it.`, 'warn');
+  }
+
+  async save() {
+    const name = this.name.value.trim();
+    await api.put(this.path(name), this.gait.values());
+    await this.refresh(name);
+    this.gait.setStatus(`Saved as preset ${name}.`, 'ok');
+  }
+
+  async remove() {
+    if (!this.select.value) return;
+    await api.del(this.path(this.select.value));
+    await this.refresh('');
+  }
+}
