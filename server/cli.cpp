@@ -1,6 +1,9 @@
 #include "cli.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace bopbop::cli {
@@ -69,6 +72,17 @@ int Arguments::integer(const std::string& name, int min, int max) const {
   const double v = number(name, min, max, "");
   if (v != std::floor(v)) throw UsageError("--" + name + " must be a whole number, got '" + text(name) + "'");
   return static_cast<int>(v);
+}
+
+ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressBar::operator()(int done, int total) {
+  if (!enabled_ || total <= 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int width = 40, filled = width * done / total;
+  std::fprintf(stderr, "\r%s[%s%s] %d/%d gaits", label_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
 }
 
 std::string help_text(const Command& command) {

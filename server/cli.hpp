@@ -2,6 +2,7 @@
 // Command-line flags of the bopbop subcommands: declared once with unit and default, so that
 // --help and the parser never disagree. A bad flag is a UsageError (exit 2, one line).
 #include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -42,5 +43,18 @@ class Arguments {
 };
 
 std::string help_text(const Command& command);
+
+// A bar over the gaits of a sweep on standard error, drawn only when that is a terminal (logs
+// and pipes get the results alone). Callable from the sweep's worker threads.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label = "");
+  void operator()(int done, int total);
+
+ private:
+  std::string label_;
+  bool enabled_;
+  std::mutex mutex_;
+};
 
 }  // namespace bopbop::cli

@@ -34,13 +34,17 @@ const Flag kZmpFlag{"zmp", "FILE.json", "ZMP schedule: a JSON array of {until, x
 const Flag kRateFlag{"rate", "HZ", "samples per second of each solution (10 to 5000)", "250"};
 const Flag kOutFlag{"out", "FILE", "write there instead of standard output", ""};
 
-Robot load(const Arguments& args) {
+}  // namespace
+
+Robot load_robot_flag(const Arguments& args) {
   try {
     return load_robot(args.text("models"));
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
 }
+
+namespace {
 
 // The gait of the flags: the paper's reference gait with the given fields replaced.
 GaitParameters gait_from_flags(const Arguments& args, bool period_is_range, bool length_is_range) {
@@ -102,7 +106,7 @@ void print_summary(const Solution& sol, std::ostream& out) {
 }
 
 int run_solve(const Arguments& args) {
-  const Robot robot = load(args);
+  const Robot robot = load_robot_flag(args);
   const GaitParameters gait = gait_from_flags(args, false, false);
   SolveOptions options;
   options.rate = args.number("rate", SolveOptions::kRate.min, SolveOptions::kRate.max, "Hz");
@@ -137,23 +141,6 @@ std::optional<std::array<double, 3>> parse_range(const Arguments& args, const st
   return r;
 }
 
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  void operator()(int done, int total) {
-    if (!enabled_) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    const int width = 40, filled = width * done / total;
-    std::fprintf(stderr, "\r[%s%s] %d/%d gaits", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  std::mutex mutex_;
-};
-
 constexpr std::size_t kMaxSweepPoints = 2000;
 
 int run_sweep_command(const Arguments& args) {
@@ -162,7 +149,7 @@ int run_sweep_command(const Arguments& args) {
     throw UsageError("give exactly one of --period A:B:STEP or --length A:B:STEP as the swept range");
   const std::string format = args.text("format");
   if (format != "json" && format != "csv") throw UsageError("--format must be json or csv, got '" + format + "'");
-  const Robot robot = load(args);
+  const Robot robot = load_robot_flag(args);
   const GaitParameters base = gait_from_flags(args, period.has_value(), length.has_value());
   const std::string parameter = period ? "step_period" : "step_length";
   const auto& r = period ? *period : *length;
@@ -175,7 +162,7 @@ int run_sweep_command(const Arguments& args) {
   SweepOptions options;
   options.rate = args.number("rate", SolveOptions::kRate.min, SolveOptions::kRate.max, "Hz");
   options.threads = args.integer("jobs", 0, 256);
-  ProgressBar bar(isatty(STDERR_FILENO) != 0);
+  cli::ProgressBar bar;
   options.progress = [&bar](int done, int total) { bar(done, total); };
   Output output(args);
   const std::vector<SweepResult> results = run_sweep(robot, sweep_grid(base, parameter, values), options);

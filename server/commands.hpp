@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of bopbop, each a flag table and a function.
 #include "cli.hpp"
+#include "solver.hpp"
 
 #include <functional>
 #include <vector>
@@ -13,6 +14,9 @@ struct CommandEntry {
 };
 
 const std::vector<CommandEntry>& commands();
+
+// The robot of the --models flag, or a UsageError saying what is wrong with that folder.
+Robot load_robot_flag(const cli::Arguments& args);
 
 // `bopbop figures` (figures_command.cpp): the paper's Figures 4 to 7 as data and images.
 int run_figures_command(const cli::Arguments& args);

@@ -23,31 +23,16 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // so that logs and pipes get only the results.
 class FiguresProgress {
  public:
-  explicit FiguresProgress(bool enabled) : enabled_(enabled) {}
-  void gaits(int done, int total) {  // from the sweep's workers
-    if (!enabled_) return;
-    std::lock_guard<std::mutex> lock(mutex_);
-    const int width = 40, filled = width * done / total;
-    std::fprintf(stderr, "\rsolving   [%s%s] %d/%d gaits", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
+  FiguresProgress() : enabled_(isatty(STDERR_FILENO) != 0) {}
+  void gaits(int done, int total) { bar_(done, total); }  // from the sweep's workers
   void stage(const std::string& what) {
     if (enabled_) std::fprintf(stderr, "%s\n", what.c_str());
   }
 
  private:
+  cli::ProgressBar bar_{"solving   "};
   bool enabled_;
-  std::mutex mutex_;
 };
-
-Robot load(const cli::Arguments& args) {
-  try {
-    return load_robot(args.text("models"));
-  } catch (const std::exception& e) {
-    throw cli::UsageError(e.what());
-  }
-}
 
 // Before any work, so that a bad --out costs nothing.
 std::string output_folder(const cli::Arguments& args) {
@@ -78,8 +63,8 @@ void report_infeasible(const FigureStudy& study) {
 int run_figures_command(const cli::Arguments& args) {
   const std::string dir = output_folder(args);
   const int jobs = args.integer("jobs", 0, 256);
-  const Robot robot = load(args);
-  FiguresProgress progress(isatty(STDERR_FILENO) != 0);
+  const Robot robot = load_robot_flag(args);
+  FiguresProgress progress;
 
   const Clock::time_point start = Clock::now();
   FigureSettings settings = paper_figure_settings();
