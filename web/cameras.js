@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { load, save } from './settings.js';
 
-export const CAMERA_MODES = ['orbit', 'follow', 'side', 'front', 'top'];
+const CAMERA_MODES = ['orbit', 'follow', 'side', 'front', 'top'];
 
 const LOOK_HEIGHT = 0.42;  // m: about the robot's middle, which is what a person looks at
 const SMOOTHING = 0.25;    // s: time constant of the tracking, so the lateral sway does not shake the view

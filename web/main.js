@@ -66,20 +66,27 @@ async function start() {
   let session = null;
   let onHello = () => {};  // replaced once the page is built
   const client = new StreamClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`)
-    .onStatus((state, detail) => connection.show(state, detail))
+    .onStatus((state, detail) => {
+      if (state === 'open') metrics.mark('stream-open');
+      connection.show(state, detail);
+    })
     .on('hello', (hello) => {
       const restarted = session !== null && hello.session !== session;
       session = hello.session;
       onHello(restarted);
     });
   client.connect();
+  metrics.mark('modules');
   const [model, openapi, liveGait] = await fetchStartup();
+  metrics.mark('fetched');
 
   const viewer = new Viewer($('scene'));
   viewer.init();
+  metrics.mark('renderer');
   const robot = new Robot(model);
   const marks = new GroundMarks(model, robot);
   viewer.scene.add(robot.root, marks.group);
+  viewer.prepare().catch(() => {});  // only a head start: the first draw compiles what is left
   const cameras = new CameraRig(viewer.camera, viewer.canvas, () => viewer.requestRender());
   const cameraButtons = [...document.querySelectorAll('[data-camera]')];
   for (const button of cameraButtons) button.addEventListener('click', () => cameras.setMode(button.dataset.camera));
@@ -128,7 +135,10 @@ async function start() {
   client
     .on('state', (frame, arrived) => {
       robot.apply(frame);
-      if (!viewer.started) viewer.start();  // nothing to draw before the first frame: no empty first render
+      if (!viewer.started) {
+        metrics.mark('first-frame');
+        viewer.start();  // nothing to draw before the first frame: no empty first render
+      }
       marks.apply(frame);
       const pelvis = frame.links[model.pelvis].position;
       cameras.track(pelvis[0], pelvis[1]);
@@ -165,6 +175,7 @@ async function start() {
     drawnFrames = 0;
   });
 
+  metrics.mark('built');
   const help = $('help');
   $('help-open').addEventListener('click', () => help.showModal());
   bindShortcuts({

@@ -66,7 +66,6 @@ export class GroundMarks {
     this.plumb = new THREE.Line(plumbGeometry, new THREE.LineDashedMaterial({ color: colour.com, dashSize: 0.02, gapSize: 0.012 }));
     this.plumb.frustumCulled = false;
     this.zmp.renderOrder = this.comFoot.renderOrder = 10;
-    this.zmp.visible = this.comFoot.visible = this.plumb.visible = false;
     this.group.add(this.zmp, this.comFoot, this.plumb);
   }
 
@@ -80,7 +79,6 @@ export class GroundMarks {
     this.trail.frustumCulled = false;  // its bounding sphere would have to be recomputed per frame
     this.trailCount = 0;
     this.penTip = new THREE.Mesh(new THREE.SphereGeometry(0.008, 12, 8), new THREE.MeshBasicMaterial({ color: colour.pen }));
-    this.penTip.visible = false;
     this.group.add(this.trail, this.penTip);
   }
 
@@ -199,7 +197,6 @@ export class GroundMarks {
     const distance = this.plumb.geometry.attributes.lineDistance;
     distance.setX(1, cz);
     distance.needsUpdate = true;
-    this.zmp.visible = this.comFoot.visible = this.plumb.visible = true;
   }
 
   extendTrail(pen) {
@@ -222,6 +219,5 @@ export class GroundMarks {
     this.trailCount += 1;
     this.trail.geometry.setDrawRange(0, this.trailCount);
     this.penTip.position.set(pen[0], pen[1], pen[2]);
-    this.penTip.visible = true;
   }
 }

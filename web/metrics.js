@@ -31,13 +31,20 @@ export class Metrics {
     this.render = new Samples();
   }
 
+  // The stages of startup, once each, as User Timing marks (DevTools shows them on its timeline).
+  mark(stage) {
+    if (performance.getEntriesByName(`bopbop:${stage}`).length === 0) performance.mark(`bopbop:${stage}`);
+  }
+
   robotDrawn() {
     if (!Number.isNaN(this.firstRobot)) return;
     this.firstRobot = performance.now();
-    performance.mark('bopbop:first-robot');
+    this.mark('first-robot');
   }
 
   summary() {
-    return { firstRobot: this.firstRobot, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary() };
+    const stages = Object.fromEntries(performance.getEntriesByType('mark')
+      .filter((m) => m.name.startsWith('bopbop:')).map((m) => [m.name.slice(7), m.startTime]));
+    return { firstRobot: this.firstRobot, stages, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary() };
   }
 }

@@ -6,7 +6,7 @@ import uPlot from 'uplot';
 const WINDOW = 6;    // s of simulation time shown
 const CAPACITY = 1024;  // samples kept in view: 6 s at up to 170 Hz
 const BOUNDARIES = 16;
-export const JOINT_COLOURS = ['#2458c6', '#5b8ff9', '#0f9d58', '#7fc97f', '#d9480f', '#f59f00', '#8a2be2', '#c2255c'];
+const JOINT_COLOURS = ['#2458c6', '#5b8ff9', '#0f9d58', '#7fc97f', '#d9480f', '#f59f00', '#8a2be2', '#c2255c'];
 
 // Columns of numbers with room for twice the window: appending is a store, and once in a while
 // the newest half is copied to the front.
@@ -154,9 +154,5 @@ export class LivePlots {
     this.totalPlot.setData(this.total.views());
     this.jointsPlot.setData(this.joints.views());
     return true;
-  }
-
-  get points() {
-    return this.total.end - this.total.start;
   }
 }

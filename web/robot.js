@@ -45,7 +45,6 @@ export class Robot {
         placeFrom(mesh, visual.origin);
         group.add(mesh);
       }
-      group.visible = false;  // until the first frame places it
       this.root.add(group);
       this.links.set(link.name, group);
       this.names.push(link.name);
@@ -64,7 +63,6 @@ export class Robot {
       if (!pose) continue;
       const group = this.links.get(this.names[i]);
       placeFrom(group, pose);
-      group.visible = true;
     }
     if (frame.support_foot !== this.support) this.markSupport(frame.support_foot);
     this.root.updateMatrixWorld();

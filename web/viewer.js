@@ -67,6 +67,12 @@ export class Viewer {
     if (gx !== this.ground.position.x || gy !== this.ground.position.y) this.ground.position.set(gx, gy, 0);
   }
 
+  // Shader programs are compiled and linked while the page waits for its first frame, in the
+  // GPU process, rather than during the first draw.
+  prepare() {
+    return this.renderer.compileAsync(this.scene, this.camera);
+  }
+
   requestRender() {
     this.dirty = true;
   }

@@ -11,16 +11,20 @@ const ms = (x) => `${x.toFixed(2)} ms`;
 
 const server = await startServer();
 try {
-  const firstRobot = [];
+  const firstRobot = [], stages = {};
   for (let i = 0; i < Number(values.loads); ++i) {
     const browser = await launchBrowser({ width: 1920, height: 1080 });
     const { page } = await openPage(browser.context, server.url);
     await robotDrawn(page);
-    firstRobot.push(await page.evaluate(() => globalThis.bopbop.metrics().firstRobot));
+    const m = await page.evaluate(() => globalThis.bopbop.metrics());
+    firstRobot.push(m.firstRobot);
+    for (const [stage, t] of Object.entries(m.stages)) (stages[stage] ??= []).push(t);
     await browser.close();
   }
-  console.log(`first drawn robot, ${firstRobot.length} loads in fresh profiles at 1920x1080: median ${firstRobot.length ? ms(median(firstRobot)) : '-'}, `
+  console.log(`first drawn robot, ${firstRobot.length} loads in fresh profiles at 1920x1080: median ${ms(median(firstRobot))}, `
     + `min ${ms(Math.min(...firstRobot))}, max ${ms(Math.max(...firstRobot))}`);
+  console.log(`  median time of each stage since navigation start: ${Object.entries(stages)
+    .sort((a, b) => median(a[1]) - median(b[1])).map(([stage, ts]) => `${stage} ${median(ts).toFixed(0)} ms`).join(', ')}`);
 
   const browser = await launchBrowser({ width: 1920, height: 1080 });
   const { page } = await openPage(browser.context, server.url);
