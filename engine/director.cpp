@@ -145,7 +145,6 @@ struct Director::Impl {
   long drawer_watch = 0, motion_watch = 0, world_watch = 0;
   bool paused = false;
   double speed = 1.0;
-  GroundContact contact;
   Frame frame;
   std::vector<Pose> poses;
   long frames = 0;  // since the start or the last reset
@@ -172,7 +171,8 @@ void Director::Impl::execute(const Command& c) {
       motion.set_gait(c.gait);  // taken at the next step boundary
       ++producer.solves;
       producer.last_solve_time = c.gait->summary.solve_time;
-      producer.mean_solve_time += (producer.last_solve_time - producer.mean_solve_time) / static_cast<double>(producer.solves);
+      producer.mean_solve_time +=  // running mean
+          (producer.last_solve_time - producer.mean_solve_time) / static_cast<double>(producer.solves);
       break;
     case Command::pause: paused = true; break;
     case Command::resume: paused = false; break;
@@ -182,7 +182,6 @@ void Director::Impl::execute(const Command& c) {
       motion.reset();
       drawer_watch = motion_watch = world_watch = 0;
       frames = 0;
-      contact = GroundContact{};
       break;
   }
 }
@@ -215,7 +214,8 @@ std::array<double, 2> Director::Impl::run_modules() {
 void Director::Impl::world_cycle() {
   if (motion.fallen()) return;
   const Side support = motion.support();
-  contact = ground_contact(ground, motion.sole_corners(support), motion.sole_corners(other(support)));
+  const GroundContact contact =
+      ground_contact(ground, motion.sole_corners(support), motion.sole_corners(other(support)));
   if (contact.swing_clearance >= -kStumbleDepth) return;
   std::ostringstream why;
   why << "the " << side_name(other(support)) << " foot struck the " << ground.name() << ", "

@@ -11,6 +11,7 @@ const Vec3 kG(0.0, 0.0, -kGravity);
 // R Rot(axis, q) for a unit axis. BopBop's joints turn about a frame axis (+-x or +-y), where
 // the product touches two columns; any other axis takes the general rotation.
 Mat3 turned(const Mat3& R, const Vec3& axis, double q) {
+  if (q == 0.0) return R;  // a held pseudo-joint on flat ground
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     if (axis[j] != 0.0 || axis[k] != 0.0) continue;
@@ -43,7 +44,8 @@ void link_kinematics(const SupportTree& tree, const VecN& q, const VecN& qd, Tre
     s.R = turned(R_joint, b.axis, q[j]);
     const Vec3 c = s.R * b.inertia.com;
     s.com = s.origin + c;
-    s.inertia = s.R * b.inertia.rotational * s.R.transpose();
+    const bool massless = b.inertia.mass == 0.0 && b.inertia.rotational.isZero(0.0);  // floor roll, waist
+    s.inertia = massless ? Mat3::Zero() : Mat3(s.R * b.inertia.rotational * s.R.transpose());
     const Vec3 w_e = s.axis * qd[j];
     s.omega = p.omega + w_e;
     s.alpha = p.alpha + p.omega.cross(w_e);

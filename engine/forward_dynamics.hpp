@@ -34,7 +34,8 @@ struct ForwardDynamicsData {
     Mat3 K = Mat3::Zero();       // rotational inertia about the origin (kg m^2)
   };
   std::array<Composite, kDof> composite;  // the subtree of body j
-  std::array<Vec6, kDof> bias;        // wrench the subtree of j needs at q̈ = 0 (gravity, velocity terms, minus the push)
+  std::array<Vec6, kDof> bias;        // wrench the subtree of j needs at q̈ = 0: gravity and
+                                      //   velocity terms, less the push
   std::array<Vec6, kDof> column;      // composite_j s_j: the subtree's wrench per unit q̈_j (actuated j)
   VecN h;                             // equation 7's h (with the push: h - J^T f), all 10 rows
   MatA H_aa;                          // equation 7's H, actuated block (actuated order): the

@@ -144,7 +144,8 @@ MotionCoordinator::MotionCoordinator(const Model& model, const World& world, std
       if (t.body[j].link >= 0) c[t.body[j].link] = {j, t.body[j].link_in_body};
     // The pen is the one link on a fixed joint (from the trunk): no tree body of its own.
     for (std::size_t l = 0; l < n_links; ++l)
-      if (c[l].body < 0 && model.links[l].name == "pen") c[l] = {c[model.pen_link].body, c[model.pen_link].in_body * model.pen};
+      if (c[l].body < 0 && model.links[l].name == "pen")
+        c[l] = {c[model.pen_link].body, c[model.pen_link].in_body * model.pen};
     for (std::size_t l = 0; l < n_links; ++l)
       if (c[l].body < 0) throw std::logic_error("link " + model.links[l].name + " is carried by no tree body");
     sole_centre_[static_cast<int>(side)] =

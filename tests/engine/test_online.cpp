@@ -492,8 +492,29 @@ TEST(Boundaries, ANewGaitIsTakenAtTheBoundaryWithoutAJump) {
   }
   ASSERT_FALSE(m.fallen()) << m.reason();
   // Step 3's swing foot landed at the old length; steps 4 to 7 at the new one.
-  EXPECT_NEAR(m.support_origin().x(), origin_before + reference_gait()->gait.step_length + 4 * slower.step_length, 2e-3);
+  const double walked = reference_gait()->gait.step_length + 4 * slower.step_length;
+  EXPECT_NEAR(m.support_origin().x(), origin_before + walked, 2e-3);
   EXPECT_LT(after, 1e-5);
+}
+
+TEST(Boundaries, AFootThatLandsTiltedIsHeldSoAndTheNextStepsLevelTheWalk) {
+  // A push just before touch-down lands the foot pitched: it is held at that pitch (no jump), and
+  // the support ankle takes the pitch up so that the following landings are flat again.
+  MotionCoordinator m(model(), kGround, reference_gait());
+  while (m.time() < 1.45 - 1e-9) m.cycle();
+  m.push(Vec3(-15.0, 0.0, 0.0), 0.1);
+  std::vector<double> pitch;  // of the held foot, at each boundary
+  long step = m.step();
+  while (m.step() < 6 && !m.fallen()) {
+    m.cycle();
+    if (m.step() != step) pitch.push_back(m.floor_angles()[1]);
+    step = m.step();
+  }
+  ASSERT_FALSE(m.fallen()) << m.reason();
+  ASSERT_EQ(pitch.size(), 5u);  // into steps 2 to 6
+  EXPECT_GT(std::abs(pitch[0]), 1e-5);  // rad: the landing right after the push
+  EXPECT_LT(std::abs(pitch[3]), 1e-7);  // three steps later
+  EXPECT_LT(pose_difference(m.last_boundary().before, m.last_boundary().after), 1e-12);
 }
 
 TEST(Boundaries, ResetReturnsToTheStartOfTheCurrentGait) {
