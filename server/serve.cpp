@@ -1,7 +1,6 @@
 #include "serve.hpp"
 
 #include "listener.hpp"
-#include "solution_io.hpp"
 
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -34,8 +33,9 @@ constexpr auto kStopGrace = std::chrono::milliseconds(500);
 // The flags of `bopbop serve`, all checked before anything starts.
 struct ServeOptions {
   tcp::endpoint endpoint;
-  std::string web, models, data;
+  std::string web, data;
   int max_connections = 0;
+  int threads = 1;  // I/O threads
 };
 
 std::string data_folder(const Arguments& args) {
@@ -86,7 +86,8 @@ struct Server {
                 random_session_id()},
         router(context),
         shared{router, broadcast, limits,
-               std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id))} {}
+               std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id))},
+        ioc(options.threads) {}
 
   // Whatever still produces messages or answers stops before the io_context it posts to goes.
   ~Server() {
@@ -107,7 +108,7 @@ struct Server {
   ServerContext context;
   Router router;
   SessionShared shared;
-  net::io_context ioc{static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))};
+  net::io_context ioc;
 };
 
 // SIGINT or SIGTERM: no new connections, the walk stopped, WebSocket clients told "going away",
@@ -139,6 +140,29 @@ void run_io(net::io_context& ioc) {
   }
 }
 
+// Listens, starts the walk and runs the I/O threads until a signal stops them. The listener, the
+// signal set and the timer are this function's: they go before the Server's io_context does.
+void serve_until_stopped(Server& server, const ServeOptions& options, const Arguments& args) {
+  std::shared_ptr<Listener> listener;
+  try {
+    listener = std::make_shared<Listener>(server.ioc, options.endpoint, server.shared, server.connections);
+  } catch (const boost::system::system_error& e) {
+    throw UsageError("cannot listen on " + args.text("host") + ":" + args.text("port") + ": " + e.code().message());
+  }
+  net::signal_set signals(server.ioc, SIGINT, SIGTERM);
+  net::steady_timer grace(server.ioc);
+  stop_on_signal(server, signals, grace, listener);
+  listener->run();
+  server.live.start();
+  std::cout << "BopBop is serving " << url_of(listener->local_endpoint()) << " (open it in a browser; Ctrl-C stops)"
+            << std::endl;
+  std::vector<std::thread> io_threads;
+  for (int i = 1; i < options.threads; ++i)
+    io_threads.emplace_back([&server] { run_io(server.ioc); });
+  run_io(server.ioc);
+  for (std::thread& t : io_threads) t.join();
+}
+
 ServeOptions options_of(const Arguments& args) {
   ServeOptions options;
   beast::error_code ec;
@@ -146,45 +170,23 @@ ServeOptions options_of(const Arguments& args) {
   if (ec) throw UsageError("--host must be an IP address (127.0.0.1, 0.0.0.0, ::1), got '" + args.text("host") + "'");
   options.endpoint = {address, static_cast<unsigned short>(args.integer("port", 0, 65535))};
   options.max_connections = args.integer("max-connections", 1, 100000);
+  options.threads = args.has("threads") ? args.integer("threads", 1, 64)
+                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.web = args.text("web");
-  options.models = args.text("models");
   options.data = data_folder(args);
   return options;
 }
 
 int run_serve(const Arguments& args) {
   const ServeOptions options = options_of(args);
-  Robot robot;
-  try {
-    robot = load_robot(options.models);
-  } catch (const std::exception& e) {
-    throw UsageError(e.what());
-  }
+  Robot robot = load_robot_flag(args);
   std::unique_ptr<Server> server;
   try {
     server = std::make_unique<Server>(options, std::move(robot));
   } catch (const std::filesystem::filesystem_error& e) {
     throw UsageError(e.what());  // --web or --data unusable
   }
-  std::shared_ptr<Listener> listener;
-  try {
-    listener = std::make_shared<Listener>(server->ioc, options.endpoint, server->shared, server->connections);
-  } catch (const boost::system::system_error& e) {
-    throw UsageError("cannot listen on " + args.text("host") + ":" + args.text("port") + ": " + e.code().message());
-  }
-  net::signal_set signals(server->ioc, SIGINT, SIGTERM);
-  net::steady_timer grace(server->ioc);
-  stop_on_signal(*server, signals, grace, listener);
-  listener->run();
-  server->live.start();
-  std::cout << "BopBop is serving " << url_of(listener->local_endpoint()) << " (open it in a browser; Ctrl-C stops)"
-            << std::endl;
-
-  std::vector<std::thread> io_threads;
-  for (unsigned i = 1; i < std::max(1u, std::thread::hardware_concurrency()); ++i)
-    io_threads.emplace_back([&server] { run_io(server->ioc); });
-  run_io(server->ioc);
-  for (std::thread& t : io_threads) t.join();
+  serve_until_stopped(*server, options, args);
   server.reset();
   std::cerr << "bopbop serve: stopped\n";
   return kExitOk;
@@ -201,7 +203,8 @@ CommandEntry serve_command() {
             {"models", "DIR", "folder with bopbop.urdf and the human gait data", BOPBOP_DEFAULT_MODELS},
             {"data", "DIR", "folder of the presets, created if missing",
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
-            {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"}}},
+            {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
+            {"threads", "N", "threads serving connections (1 to 64)", "one per core"}}},
           run_serve};
 }
 

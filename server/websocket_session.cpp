@@ -13,7 +13,8 @@ namespace {
 
 void fail(const beast::error_code& ec, const char* what) {
   if (ec == net::error::operation_aborted || ec == websocket::error::closed || ec == net::error::eof ||
-      ec == net::error::connection_reset || ec == net::error::broken_pipe || ec == beast::error::timeout)
+      ec == net::error::connection_reset || ec == net::error::broken_pipe || ec == net::error::not_connected ||
+      ec == beast::error::timeout)
     return;
   std::cerr << "bopbop serve: websocket " << what << ": " << ec.message() << "\n";
 }

@@ -7,6 +7,7 @@ import http.client
 import json
 import os
 import re
+import shutil
 import signal
 import socket
 import struct
@@ -29,6 +30,7 @@ class Server:
         self.log_path = os.path.join(self.dir, "stderr.log")
         self.extra = list(extra)
         self.process = None
+        self.final_stderr = None
 
     def start(self):
         command = [BOPBOP, "serve", "--port", "0", "--web", self.web, "--data", self.data] + self.extra
@@ -42,8 +44,8 @@ class Server:
         self.port = int(match.group(1))
         return self
 
-    def stop(self, sig=signal.SIGTERM, timeout=10):
-        """Signals the server and returns its exit status."""
+    def stop(self, sig=signal.SIGTERM, timeout=10, keep_files=False):
+        """Signals the server and returns its exit status; its temporary folder goes unless kept."""
         if self.process.poll() is None:
             self.process.send_signal(sig)
         try:
@@ -53,9 +55,15 @@ class Server:
             raise
         self.process.stdout.close()
         self.log.close()
+        self.final_stderr = self.stderr()
+        if not keep_files:
+            shutil.rmtree(self.dir, ignore_errors=True)
         return status
 
     def stderr(self):
+        """What the server wrote on stderr (the access log): so far, or all of it once stopped."""
+        if self.final_stderr is not None:
+            return self.final_stderr
         with open(self.log_path, "rb") as f:
             return f.read().decode(errors="replace")
 

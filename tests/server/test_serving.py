@@ -2,6 +2,7 @@
 the limits on headers and connections, the access log, presets kept across a restart, and the
 command line of `bopbop serve` (issue 4)."""
 import os
+import shutil
 import socket
 import subprocess
 import tempfile
@@ -127,33 +128,40 @@ class Presets(unittest.TestCase):
             self.assertEqual(first.json("PUT", "/api/presets/calm", {"step_period": 1.0})[0], 201)
             self.assertEqual(first.request("DELETE", "/api/presets/calm")[0], 204)
         finally:
-            self.assertEqual(first.stop(), 0)
-        self.assertEqual(sorted(os.listdir(first.data)), ["brisk.json"])
-        second = Server(web=first.web, data=first.data).start()
+            self.assertEqual(first.stop(keep_files=True), 0)
         try:
-            status, body = second.json("GET", "/api/presets/brisk")
-            self.assertEqual(status, 200)
-            self.assertEqual((body["gait"]["step_period"], body["gait"]["step_length"]), (0.6, 0.25))
-            self.assertEqual([p["name"] for p in second.json("GET", "/api/presets")[1]["presets"]], ["brisk"])
+            self.assertEqual(sorted(os.listdir(first.data)), ["brisk.json"])
+            second = Server(web=first.web, data=first.data).start()
+            try:
+                status, body = second.json("GET", "/api/presets/brisk")
+                self.assertEqual(status, 200)
+                self.assertEqual((body["gait"]["step_period"], body["gait"]["step_length"]), (0.6, 0.25))
+                self.assertEqual([p["name"] for p in second.json("GET", "/api/presets")[1]["presets"]], ["brisk"])
+            finally:
+                second.stop()
         finally:
-            second.stop()
+            shutil.rmtree(first.dir, ignore_errors=True)
 
 
 class CommandLine(unittest.TestCase):
     def run_bopbop(self, *args):
         data = tempfile.mkdtemp(prefix="bopbop-test-data-")  # never the user's own presets folder
-        return subprocess.run([BOPBOP, "serve", "--data", data, *args], capture_output=True, text=True, timeout=30)
+        try:
+            return subprocess.run([BOPBOP, "serve", "--data", data, *args], capture_output=True, text=True, timeout=30)
+        finally:
+            shutil.rmtree(data, ignore_errors=True)
 
     def test_help_lists_every_flag_with_its_default(self):
         result = self.run_bopbop("--help")
         self.assertEqual(result.returncode, 0)
-        for flag in ("--host ADDRESS", "--port PORT", "--web DIR", "--models DIR", "--data DIR", "--max-connections N"):
+        for flag in ("--host ADDRESS", "--port PORT", "--web DIR", "--models DIR", "--data DIR", "--max-connections N", "--threads N"):
             self.assertIn(flag, result.stdout)
         self.assertIn("(default: 127.0.0.1)", result.stdout)
         self.assertIn("(default: 8080)", result.stdout)
 
     def test_bad_arguments_exit_2_with_one_line(self):
-        for args in (["--port", "70000"], ["--host", "localhost.example"], ["--web", "/nonexistent/web"], ["--bogus"]):
+        for args in (["--port", "70000"], ["--host", "localhost.example"], ["--web", "/nonexistent/web"], ["--bogus"],
+                     ["--threads", "0"]):
             result = self.run_bopbop(*args)
             self.assertEqual(result.returncode, 2, (args, result.stderr))
             self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
