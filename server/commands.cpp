@@ -187,7 +187,8 @@ int run_sweep_command(const Arguments& args) {
         write_summary_csv_row(res.solution->summary, out);
         out << ",\n";
       } else {
-        out << std::string(kSummaryFields.size(), ',') << "\"" << res.error_message << "\"\n";
+        // the summary's columns empty, then the error: as many fields as the header
+        out << std::string(kSummaryFields.size() + 1, ',') << "\"" << res.error_message << "\"\n";
       }
     }
   }
