@@ -8,23 +8,6 @@ namespace {
 
 const Vec3 kG(0.0, 0.0, -kGravity);
 
-// R Rot(axis, q) for a unit axis. BopBop's joints turn about a frame axis (+-x or +-y), where
-// the product touches two columns; any other axis takes the general rotation.
-Mat3 turned(const Mat3& R, const Vec3& axis, double q) {
-  if (q == 0.0) return R;  // a held pseudo-joint on flat ground
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    if (axis[j] != 0.0 || axis[k] != 0.0) continue;
-    const double a = axis[i] * q, c = std::cos(a), sn = std::sin(a);  // Rot(e_i, a): e_j -> c e_j + s e_k
-    Mat3 out;
-    out.col(i) = R.col(i);
-    out.col(j) = c * R.col(j) + sn * R.col(k);
-    out.col(k) = c * R.col(k) - sn * R.col(j);
-    return out;
-  }
-  return R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
-}
-
 // The paper's stages 1 to 3 (kinematics.hpp: link_frames, link_inertias, link_accelerations at
 // q̈ = 0) fused in one pass from the floor to the tips, as the forward dynamics runs them four
 // times a motion cycle; the tests hold the result to the paper's H and h:
@@ -41,7 +24,7 @@ void link_kinematics(const SupportTree& tree, const VecN& q, const VecN& qd, Tre
     const Mat3 R_joint = p.R * b.placement.linear();
     s.origin = p.origin + r;
     s.axis = R_joint * b.axis;
-    s.R = turned(R_joint, b.axis, q[j]);
+    s.R = rotate(R_joint, b.axis, q[j]);
     const Vec3 c = s.R * b.inertia.com;
     s.com = s.origin + c;
     const bool massless = b.inertia.mass == 0.0 && b.inertia.rotational.isZero(0.0);  // floor roll, waist

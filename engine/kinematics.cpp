@@ -4,8 +4,6 @@
 
 namespace bopbop {
 
-namespace {
-
 // R * Rot(axis, q). BopBop's joints turn about a frame axis, where this touches two columns
 // (12 flops) instead of a full product; q = 0 (the still pseudo-joints) costs nothing.
 Mat3 rotate(const Mat3& R, const Vec3& axis, double q) {
@@ -23,8 +21,6 @@ Mat3 rotate(const Mat3& R, const Vec3& axis, double q) {
   }
   return R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
 }
-
-}  // namespace
 
 void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin, int begin, int end) {
   for (int j = begin; j < end; ++j) {

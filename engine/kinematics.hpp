@@ -26,6 +26,9 @@ struct TreeKinematics {
   std::array<LinkState, kDof> link;
 };
 
+// R * Rot(axis, q), cheap for a frame axis (two columns touched) and free for q = 0.
+Mat3 rotate(const Mat3& R, const Vec3& axis, double q);
+
 // Stages 1 and 2: frames of every body for joint angles q (stage 1 is q = 0: the placements).
 // R_j = R_parent * R_placement * Rot(axis, q_j).
 // Bodies [begin, end) only: the others must already hold this q's frames (their parents' at least).
