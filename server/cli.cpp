@@ -62,7 +62,8 @@ double Arguments::number(const std::string& name, double min, double max, const 
   }
   if (used != t.size() || t.empty() || !std::isfinite(v) || v < min || v > max) {
     std::ostringstream out;
-    out << "--" << name << " must be a number between " << min << " and " << max << " " << unit << ", got '" << t << "'";
+    out << "--" << name << " must be a number between " << min << " and " << max << (unit.empty() ? "" : " ") << unit
+        << ", got '" << t << "'";
     throw UsageError(out.str());
   }
   return v;

@@ -31,7 +31,16 @@ using cli::UsageError;
 const Flag kModelsFlag{"models", "DIR", "folder with bopbop.urdf and the human gait data", BOPBOP_DEFAULT_MODELS};
 const Flag kZmpFlag{"zmp", "FILE.json", "ZMP schedule: a JSON array of {until, x, y} (phase, m, m)",
                     "the paper's table"};
-const Flag kRateFlag{"rate", "HZ", "samples per second of each solution (10 to 5000)", "250"};
+// "what (from to to)", from the engine's own range, so that --help never disagrees with it.
+std::string ranged(const std::string& what, const Range& r) {
+  std::ostringstream out;
+  out << what << " (" << r.min << " to " << r.max << ")";
+  return out.str();
+}
+
+const Flag kRateFlag{"rate", "HZ", ranged("samples per second of each solution", SolveOptions::kRate), "250"};
+const std::string kPeriodHelp = ranged("step period, seconds", GaitParameters::kPeriod);
+const std::string kLengthHelp = ranged("step length, metres", GaitParameters::kLength);
 const Flag kOutFlag{"out", "FILE", "write there instead of standard output", ""};
 
 }  // namespace
@@ -201,8 +210,8 @@ const std::vector<CommandEntry>& commands() {
   static const std::vector<CommandEntry> list = {
       {{"solve",
         "Solve one periodic gait (the paper's off-line stage) and write its samples and summary.",
-        {{"period", "S", "step period, seconds (0.5 to 1.2)", "0.75"},
-         {"length", "M", "step length, metres (0.05 to 0.34)", "0.204"},
+        {{"period", "S", kPeriodHelp, "0.75"},
+         {"length", "M", kLengthHelp, "0.204"},
          kZmpFlag,
          kRateFlag,
          {"format", "json|csv|summary", "output: the solution as JSON or CSV, or a readable summary", "json"},
@@ -224,8 +233,8 @@ const std::vector<CommandEntry>& commands() {
         "Walk the gait live (the online dynamics under the Director) and write every frame; exit 4 if it tips.",
         {{"steps", "N", "steps to walk (1 to 100000)", "4"},
          {"format", "csv|json", "csv: one row per frame; json: JSON Lines, the WebSocket's hello then state frames", "csv"},
-         {"period", "S", "step period, seconds (0.5 to 1.2)", "0.75"},
-         {"length", "M", "step length, metres (0.05 to 0.34)", "0.204"},
+         {"period", "S", kPeriodHelp, "0.75"},
+         {"length", "M", kLengthHelp, "0.204"},
          kZmpFlag,
          {"rate-display", "HZ", "frames per simulated second (1 to 1000)", "60"},
          {"rate-motion", "HZ", "forward-dynamics steps per simulated second (200 to 20000)", "1000"},
