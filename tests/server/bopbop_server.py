@@ -1,6 +1,7 @@
 """Test helpers: start the real `bopbop serve` on a free loopback port, talk HTTP to it
 (http.client: never through a proxy) and WebSocket (a minimal RFC 6455 client), stop it.
 Python 3 standard library only."""
+import unittest
 import base64
 import hashlib
 import http.client
@@ -93,6 +94,18 @@ class Server:
 
     def websocket(self, **options):
         return WebSocket("127.0.0.1", self.port, **options)
+
+
+class ServerTestCase(unittest.TestCase):
+    """A test case with one real server, started for the whole class."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.server = Server().start()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.server.stop()
 
 
 def make_web(folder):

@@ -4,22 +4,14 @@ import json
 import time
 import unittest
 
-from bopbop_server import Server
+from bopbop_server import ServerTestCase
 
 # Inside every range, but with the ZMP pinned at the sole's front outer corner for the whole
 # step no periodic gait exists: the trunk falls over.
 INFEASIBLE = {"step_period": 0.5, "step_length": 0.34, "zmp_schedule": [{"until": 1, "x": 0.076, "y": -0.0275}]}
 
 
-class Rest(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
-
+class Rest(ServerTestCase):
     def assertError(self, answer, status, code, field=None):
         got_status, body = answer
         self.assertEqual(got_status, status, body)

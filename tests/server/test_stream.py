@@ -5,7 +5,7 @@ import signal
 import time
 import unittest
 
-from bopbop_server import Server
+from bopbop_server import Server, ServerTestCase
 
 
 def step_durations(frames):
@@ -19,15 +19,7 @@ def step_durations(frames):
     return {k: starts[k + 1] - starts[k] for k in steps if k + 1 in starts}
 
 
-class Stream(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
-
+class Stream(ServerTestCase):
     def setUp(self):
         self.server.json("PUT", "/api/sim", {"paused": False, "speed": 1})
 
