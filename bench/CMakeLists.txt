@@ -2,8 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE bopbop_app benchmark::benchmark bopbop_warnings)
 target_compile_definitions(bench_engine PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(bench_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # The online stage and the Director (engine only: no server code).
 add_executable(bench_online bench_online.cpp)
 target_link_libraries(bench_online PRIVATE bopbop_engine benchmark::benchmark bopbop_warnings)
 target_compile_definitions(bench_online PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(bench_online PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -2,6 +2,7 @@
 //   build/release/bench/bench_engine --benchmark_min_time=0.5
 #include "dynamics.hpp"
 #include "newton_euler.hpp"
+#include "reference_robot.hpp"
 #include "solver.hpp"
 #include "sweep_runner.hpp"
 
@@ -11,10 +12,7 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 
 VecN some_state(double scale) {
   VecN v;

@@ -3,6 +3,7 @@
 //   build/online/bench/bench_online --benchmark_min_time=1 --benchmark_repetitions=3
 #include "director.hpp"
 #include "online.hpp"
+#include "reference_robot.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -10,10 +11,7 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 
 // The reference gait, sampled at the 1 kHz motion rate.
 const std::shared_ptr<const Solution>& gait() {

@@ -3,6 +3,7 @@
 #include "director.hpp"
 #include "malloc_counter.hpp"
 #include "online.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,7 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 
 std::shared_ptr<const Solution> solved(GaitParameters gait = {}) {
   SolveOptions options;

@@ -2,6 +2,7 @@
 // and the ZMP equations (9, 10) against the ZMP of the floor's wrench.
 #include "dynamics.hpp"
 #include "newton_euler.hpp"
+#include "reference_robot.hpp"
 #include "urdf.hpp"
 #include "zmp.hpp"
 
@@ -15,10 +16,7 @@ using namespace bopbop;
 
 namespace {
 
-const Model& model() {
-  static const Model m = load_model(BOPBOP_MODELS_DIR "/bopbop.urdf");
-  return m;
-}
+using test_support::model;
 
 VecN random_vector(std::mt19937& rng, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);

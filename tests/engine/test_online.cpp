@@ -5,6 +5,7 @@
 #include "dynamics.hpp"
 #include "malloc_counter.hpp"
 #include "online.hpp"
+#include "reference_robot.hpp"
 #include "solver.hpp"
 
 #include <gtest/gtest.h>
@@ -18,11 +19,8 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
-const Model& model() { return robot().model; }
+using test_support::model;
+using test_support::robot;
 
 std::shared_ptr<const Solution> solved(double rate, GaitParameters gait = {}) {
   SolveOptions options;

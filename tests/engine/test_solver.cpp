@@ -3,6 +3,7 @@
 // the periodicity condition, and the documented errors.
 #include "kinematics.hpp"
 #include "newton_euler.hpp"
+#include "reference_robot.hpp"
 #include "solver.hpp"
 
 #include <gtest/gtest.h>
@@ -13,10 +14,7 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 
 const Solution& reference(double rate = 2000.0) {
   static const Solution s = [rate] {

@@ -4,6 +4,7 @@
 #include "kinematics.hpp"
 #include "malloc_counter.hpp"
 #include "periodic_gait.hpp"
+#include "reference_robot.hpp"
 #include "solver.hpp"
 
 #include <gtest/gtest.h>
@@ -14,10 +15,7 @@ using namespace bopbop;
 
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 
 // World pose of every URDF link for support `side` at time t of the step, the support sole
 // centre at `origin`, the trunk at waist angles qx.

@@ -2,6 +2,7 @@
 // Where BopBop reproduces a claim the test asserts the claim; where docs/results.md reports it
 // as not reproduced, the test asserts what BopBop does instead, so that a change is noticed.
 #include "figures.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +13,7 @@
 namespace bopbop {
 namespace {
 
-const Robot& robot() {
-  static const Robot r = load_robot(BOPBOP_MODELS_DIR);
-  return r;
-}
+using test_support::robot;
 const FigureStudy& study() {
   static const FigureStudy s = compute_figure_study(robot(), paper_figure_settings());
   return s;
