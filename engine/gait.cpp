@@ -1,6 +1,7 @@
 #include "gait.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace bopbop {
@@ -18,6 +19,24 @@ void check_range(const char* field, double value, const Range& r, const char* un
   std::ostringstream out;
   out << field << " must be " << range_text(r, unit) << ", got " << value;
   throw ParameterError(field, out.str());
+}
+
+// The solver integrates between the breakpoints until_i T: a segment a few ulps long may vanish
+// once multiplied by T (or the first end at 0), which the integrator refuses.
+void check_breakpoints(const GaitParameters& gait) {
+  const ZmpSchedule& schedule = gait.zmp_schedule;
+  double previous = 0.0;
+  for (std::size_t i = 0; i + 1 < schedule.size(); ++i) {
+    const double breakpoint = schedule[i].until * gait.step_period;
+    if (!(breakpoint > previous && breakpoint < gait.step_period)) {
+      const std::string name = "zmp_schedule[" + std::to_string(i) + "].until";
+      std::ostringstream out;
+      out << std::setprecision(17) << name << " " << schedule[i].until << " leaves segment " << i << " or "
+          << i + 1 << " no time of its own at step_period " << gait.step_period << " s";
+      throw ParameterError(name, out.str());
+    }
+    previous = breakpoint;
+  }
 }
 
 }  // namespace
@@ -60,12 +79,13 @@ void validate(const GaitParameters& gait, const Sole& sole) {
   check_range("step_period", gait.step_period, GaitParameters::kPeriod, "s");
   check_range("step_length", gait.step_length, GaitParameters::kLength, "m");
   validate_zmp_schedule(gait.zmp_schedule, sole);
+  check_breakpoints(gait);
 }
 
-int zmp_segment_at(const ZmpSchedule& schedule, double s) {
+int zmp_segment_at(const ZmpSchedule& schedule, double t, double step_period) {
   const int last = static_cast<int>(schedule.size()) - 1;
   for (int i = 0; i < last; ++i)
-    if (s < schedule[i].until) return i;
+    if (t < schedule[i].until * step_period) return i;
   return last;
 }
 

@@ -43,11 +43,14 @@ struct GaitParameters {
 };
 
 // Throws ParameterError for the first bad field: period or length outside its range, or a schedule
-// whose phases do not strictly increase to exactly 1, or with a point outside the sole.
+// whose phases do not strictly increase to exactly 1 (also once multiplied by the period: the
+// solver's breakpoints), or with a point outside the sole.
 void validate(const GaitParameters& gait, const Sole& sole);
 void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole);
 
-// The schedule's segment index at phase s in [0, 1]: segment i covers [until_{i-1}, until_i).
-int zmp_segment_at(const ZmpSchedule& schedule, double s);
+// The schedule's segment index at time t of a step of period T: segment i covers
+// [until_{i-1} T, until_i T), the breakpoints the solver integrates between (computed as they are,
+// so that the two agree to the last bit, and not from the phase t / T, which may round across one).
+int zmp_segment_at(const ZmpSchedule& schedule, double t, double step_period);
 
 }  // namespace bopbop

@@ -37,6 +37,12 @@ std::string join(const std::vector<std::string>& items, const char* separator) {
 std::string name_of(int actuated) { return kActuatedNames[actuated]; }
 int side_index(Side s) { return static_cast<int>(s); }
 
+std::string number(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 // ---------------------------------------------------------------- stage 1: the file's text
 
 std::string read_text(const std::string& path) {
@@ -153,7 +159,22 @@ void check_joint_types(const urdf::ModelInterface& urdf, Problems& problems) {
                          ", BopBop needs a revolute joint");
     const auto& a = joint->axis;
     if (a.x * a.x + a.y * a.y + a.z * a.z < 1e-24) problems.push_back(joint->name + " has no axis");
+    if (joint->limits && !(joint->limits->lower <= joint->limits->upper))
+      problems.push_back(joint->name + " has its lower limit " + number(joint->limits->lower) +
+                         " rad above its upper limit " + number(joint->limits->upper) + " rad");
   }
+}
+
+// Masses the dynamics can use: none negative (urdfdom takes any number), and some in all.
+void check_masses(const urdf::ModelInterface& urdf, Problems& problems) {
+  double total = 0.0;
+  for (const auto& [name, link] : urdf.links_) {
+    if (!link->inertial) continue;
+    const double mass = link->inertial->mass;
+    if (mass < 0.0) problems.push_back("link " + name + " has a negative mass, " + number(mass) + " kg");
+    else total += mass;
+  }
+  if (!(total > 0.0)) problems.emplace_back("the links have no mass");
 }
 
 // Joint `actuated` must hang from the child (or the parent) link of joint `base`.
@@ -252,6 +273,7 @@ void check_structure(const std::string& path, const std::string& text,
   if (const std::string missing = missing_joints(present); !missing.empty())
     problems.push_back(missing);
   check_joint_types(urdf, problems);
+  check_masses(urdf, problems);
   check_topology(urdf, problems);
   check_no_other_joints(urdf, problems);
   check_pen(urdf, problems);
@@ -499,13 +521,14 @@ SupportTree support_tree(const Model& model, Side support) {
 
 }  // namespace
 
-Model load_model(const std::string& urdf_path) {
-  const std::string text = read_text(urdf_path);
-  const std::set<std::string> xml_joints = joint_names_in_xml(urdf_path, text);
-  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(urdf_path, text, xml_joints);
-  check_structure(urdf_path, text, *urdf);
+Model load_model(const std::string& urdf_path) { return model_from_urdf(read_text(urdf_path), urdf_path); }
+
+Model model_from_urdf(const std::string& text, const std::string& source) {
+  const std::set<std::string> xml_joints = joint_names_in_xml(source, text);
+  const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(source, text, xml_joints);
+  check_structure(source, text, *urdf);
   Model model = assemble(*urdf, text);
-  check_mirror(urdf_path, model, sole_of(*urdf, model, Side::left));
+  check_mirror(source, model, sole_of(*urdf, model, Side::left));
   model.leg = leg_geometry(model);
   for (Side s : {Side::right, Side::left}) model.tree[side_index(s)] = support_tree(model, s);
   return model;

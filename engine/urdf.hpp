@@ -18,8 +18,11 @@ class ModelError : public std::runtime_error {
 // The URDF must hold the 8 joints of kActuatedNames (revolute, in BopBop's topology: pelvis
 // root, waist pitch then roll to the trunk, hip-knee-ankle on each side), a massless link
 // "pen" fixed to the trunk, a box collision on each foot (the sole, the same on both feet up to
-// mirroring), mirror-image legs, and a line "bopbop-body: ..." stating the body it is scaled to.
+// mirroring), mirror-image legs, no negative mass, no joint whose lower limit is above its upper
+// one, and a line "bopbop-body: ..." stating the body it is scaled to.
 // Throws ModelError otherwise.
 Model load_model(const std::string& urdf_path);
+// The same from the URDF's text; `source` (a path, say) starts every ModelError message.
+Model model_from_urdf(const std::string& text, const std::string& source);
 
 }  // namespace bopbop

@@ -10,7 +10,7 @@ namespace bopbop::test {
 long malloc_count() { return g_mallocs.load(std::memory_order_relaxed); }
 }  // namespace bopbop::test
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(BOPBOP_ASAN)
 extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) noexcept {
   g_mallocs.fetch_add(1, std::memory_order_relaxed);

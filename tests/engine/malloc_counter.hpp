@@ -6,9 +6,18 @@
 // kCanCountMallocs is false and the tests that need it skip.
 #include <atomic>
 
+// GCC says AddressSanitizer with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define BOPBOP_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BOPBOP_ASAN 1
+#endif
+#endif
+
 namespace bopbop::test {
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(BOPBOP_ASAN)
 constexpr bool kCanCountMallocs = true;
 #else
 constexpr bool kCanCountMallocs = false;

@@ -38,7 +38,7 @@ void tree_state(const SupportTree& tree, const Samples& s, std::size_t k, VecN& 
 }
 
 Vec3 scheduled_zmp(const GaitParameters& g, double t) {
-  const ZmpSegment& seg = g.zmp_schedule[static_cast<std::size_t>(zmp_segment_at(g.zmp_schedule, t / g.step_period))];
+  const ZmpSegment& seg = g.zmp_schedule[static_cast<std::size_t>(zmp_segment_at(g.zmp_schedule, t, g.step_period))];
   return Vec3(seg.x, seg.y, 0.0);
 }
 
@@ -251,6 +251,14 @@ TEST(Solver, OutOfRangeParametersAreRefusedNamingTheField) {
   }
   g.zmp_schedule = {{0.5, 0.0, 0.0}, {0.9, 0.0, 0.0}};
   EXPECT_THROW(solve_gait(robot().model, robot().human, g), ParameterError);  // does not end at 1
+  // Two neighbouring doubles: increasing phases, but one breakpoint once multiplied by T = 0.75 s.
+  g.zmp_schedule = {{0.49543508709194095, 0.0, 0.0}, {0.495435087091941, 0.0, 0.0}, {1.0, 0.0, 0.0}};
+  try {
+    solve_gait(robot().model, robot().human, g);
+    FAIL() << "accepted a segment that rounds away to no time";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), "zmp_schedule[1].until");
+  }
 }
 
 TEST(Solver, SingularZmpEquationsAreAnErrorNotANaN) {

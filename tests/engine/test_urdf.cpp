@@ -593,6 +593,16 @@ TEST_F(urdfErrors, LopsidedLegsAreNamed) {
   EXPECT_CONTAINS(error(), "left_ankle_pitch is not the mirror image of right_ankle_pitch");
 }
 
+TEST_F(urdfErrors, NegativeMassIsNamed) {
+  replace("<mass value=\"16.08\"/>", "<mass value=\"-16.08\"/>");
+  EXPECT_CONTAINS(error(), "link trunk has a negative mass, -16.08 kg");
+}
+
+TEST_F(urdfErrors, ReversedLimitsAreNamed) {
+  replace("lower=\"-0.9\" upper=\"0.9\"", "lower=\"0.9\" upper=\"-0.9\"", "<joint name=\"waist_pitch\"");
+  EXPECT_CONTAINS(error(), "waist_pitch has its lower limit 0.9 rad above its upper limit -0.9 rad");
+}
+
 TEST_F(urdfErrors, MissingBodyLineIsNamed) {
   replace("bopbop-body:", "body:");
   EXPECT_CONTAINS(error(), "no line \"bopbop-body:");
