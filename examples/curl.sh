@@ -52,6 +52,12 @@ curl -fsS "$U/api/presets"; echo
 curl -fsS "$U/api/presets/brisk"; echo
 curl -fsS -X DELETE "$U/api/presets/brisk" -w '%{http_code}\n'
 
+say "the paper's Figures 4 to 7 as data (figures.json): solved once, then from the cache; 304 with its ETag"
+curl -fsS "$U/api/figures" -D "$out/figures.headers" -o "$out/figures.json"
+echo "figures: $(field '["figures"].__len__()' < "$out/figures.json") figures"
+etag=$(tr -d '\r' < "$out/figures.headers" | sed -n 's/^[Ee][Tt][Aa][Gg]: //p')
+curl -fsS "$U/api/figures" -H "If-None-Match: $etag" -o /dev/null -w 'again with its ETag -> %{http_code}\n'
+
 say "the OpenAPI 3 description of all of it"
 curl -fsS "$U/api/openapi.json" -o "$out/openapi.json" && echo "openapi: $(field '["paths"].__len__()' < "$out/openapi.json") paths"
 

@@ -5,19 +5,56 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+
 namespace bopbop::server {
+
+namespace {
+
+bool is_json(const std::string& content_type) {
+  std::string type;  // the media type before any parameters, in lower case, without spaces
+  for (const char c : content_type.substr(0, content_type.find(';')))
+    if (c != ' ') type += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return type == "application/json";
+}
+
+}  // namespace
+
+nlohmann::json json_body(const ApiRequest& request, bool required) {
+  if (request.body.empty()) {
+    if (required) throw ApiError(400, "malformed_json", "the request needs a JSON object as its body");
+    return nullptr;
+  }
+  if (!is_json(request.content_type))
+    throw ApiError(
+        415, "unsupported_media_type",
+        "the body must be JSON, sent with Content-Type: application/json (got '" + request.content_type + "')");
+  nlohmann::json body;
+  try {
+    body = nlohmann::json::parse(request.body);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number past double
+    throw ApiError(400, "malformed_json", std::string("the body is not valid JSON: ") + e.what());
+  }
+  if (!body.is_object())
+    throw ApiError(400, "malformed_json", std::string("the body must be a JSON object, got ") + body.type_name());
+  return body;
+}
 
 ApiResponse json_response(int status, const nlohmann::json& body) {
   ApiResponse response;
   response.status = status;
-  response.body = body.dump();
+  // Messages quote what the client sent (a path, a header, a bad body): bytes that are not UTF-8
+  // go out as U+FFFD instead of throwing, so that every refusal still gets its answer.
+  response.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return response;
 }
 
 ApiResponse error_response(const ApiError& error) {
   nlohmann::json detail = {{"code", error.code()}, {"message", error.what()}};
   if (!error.field().empty()) detail["field"] = error.field();
-  return json_response(error.status(), {{"error", detail}});
+  ApiResponse response = json_response(error.status(), {{"error", detail}});
+  if (error.retry_after() > 0) response.headers.emplace_back("Retry-After", std::to_string(error.retry_after()));
+  return response;
 }
 
 ApiResponse response_for_exception(std::exception_ptr error) {
@@ -30,7 +67,7 @@ ApiResponse response_for_exception(std::exception_ptr error) {
   } catch (const InfeasibleGait& e) {
     return error_response(ApiError(422, "infeasible", e.what()));
   } catch (const MailboxFull& e) {
-    return error_response(ApiError(503, "mailbox_full", e.what()));
+    return error_response(ApiError::busy(503, "mailbox_full", e.what(), 1));
   } catch (const std::exception& e) {
     return error_response(ApiError(500, "internal_error", e.what()));
   }

@@ -17,6 +17,9 @@ struct ApiRequest {
   std::string query;         // after '?', without it
   std::string content_type;  // the Content-Type header, as sent
   std::string accept;        // the Accept header, as sent
+  std::string if_none_match; // the If-None-Match header, as sent (ETags of a cached body)
+  std::string authorization; // the Authorization header, as sent
+  std::string origin;        // the Origin header (browsers send it on cross-origin and changing requests)
   std::string body;
 };
 
@@ -36,14 +39,26 @@ class ApiError : public std::runtime_error {
  public:
   ApiError(int status, std::string code, const std::string& message, std::string field = "")
       : std::runtime_error(message), status_(status), code_(std::move(code)), field_(std::move(field)) {}
+  // A refusal the client may try again after a while (429, 503): sent as Retry-After.
+  static ApiError busy(int status, std::string code, const std::string& message, int retry_after_seconds) {
+    ApiError error(status, std::move(code), message);
+    error.retry_after_ = retry_after_seconds;
+    return error;
+  }
   int status() const { return status_; }
+  int retry_after() const { return retry_after_; }  // seconds; 0: no Retry-After
   const std::string& code() const { return code_; }
   const std::string& field() const { return field_; }
 
  private:
   int status_;
   std::string code_, field_;
+  int retry_after_ = 0;
 };
+
+// The body as a JSON object; null when empty and allowed to be. Throws ApiError: 400 for a
+// missing or malformed body, 415 for one not sent as application/json.
+nlohmann::json json_body(const ApiRequest& request, bool required);
 
 ApiResponse json_response(int status, const nlohmann::json& body);
 ApiResponse error_response(const ApiError& error);

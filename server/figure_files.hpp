@@ -26,7 +26,7 @@ FigureFiles write_figure_files(const FigureStudy& study, const std::vector<Claim
 
 // The content of figures.json: every figure's panels and series ready to draw (values in the
 // units their labels name), the claims, the reference gait with its ZMP table, and the grid
-// points without a gait. What a REST route for the web analysis view would return.
+// points without a gait. What GET /api/figures returns (routes.cpp), for the web analysis view.
 nlohmann::json figures_json(const FigureStudy& study, const std::vector<Claim>& claims, const Model& model);
 
 // Runs gnuplot on each script inside `dir`, at most `jobs` at once (0: every core), and returns

@@ -36,6 +36,9 @@ ApiRequest to_api_request(http::request<http::string_body>&& request) {
   if (question != std::string::npos) api.query = target.substr(question + 1);
   api.content_type = std::string(request[http::field::content_type]);
   api.accept = std::string(request[http::field::accept]);
+  api.if_none_match = std::string(request[http::field::if_none_match]);
+  api.authorization = std::string(request[http::field::authorization]);
+  api.origin = std::string(request[http::field::origin]);
   api.body = std::move(request.body());
   return api;
 }
@@ -126,6 +129,15 @@ void HttpSession::upgrade() {
     keep_alive_ = false;
     return answer(error_response(ApiError(404, "not_found", "no WebSocket at " + path + " (the stream is /ws)")));
   }
+  // Another site's page must not watch through a visitor's browser (cross-site WebSocket hijacking).
+  const auto& request = parser_->get();
+  const std::string origin(request[http::field::origin]);
+  if (!origin_allowed(shared_.access, origin, std::string(request[http::field::host]))) {
+    keep_alive_ = false;
+    return answer(error_response(ApiError(
+        403, "origin_not_allowed",
+        "WebSocket from origin " + origin + " refused: only the page's own origin, or one given to --allow-origins")));
+  }
   log_request(method_, target_, 101, Clock::now() - started_, 0);
   std::make_shared<WebSocketSession>(stream_.release_socket(), shared_.broadcast, shared_.limits, shared_.hello,
                                      std::move(slot_))
@@ -134,9 +146,12 @@ void HttpSession::upgrade() {
 
 void HttpSession::answer(ApiResponse api) {
   auto& response = response_.emplace(static_cast<http::status>(api.status), version_);
-  response.set(http::field::server, "bopbop/" BOPBOP_VERSION);
+  // The security headers of every answer; the version is GET /api/health's to tell, no one else's.
+  response.set(http::field::server, "bopbop");
   if (!api.content_type.empty()) response.set(http::field::content_type, api.content_type);
   response.set("X-Content-Type-Options", "nosniff");
+  response.set("Referrer-Policy", "no-referrer");
+  response.set("Content-Security-Policy", content_security_policy(api));
   for (const auto& [name, value] : api.headers) response.set(name, value);
   response.keep_alive(keep_alive_);
   const std::size_t length = api.body.size();

@@ -3,6 +3,7 @@
 // limits, hands it to the Router, writes the answer, and again while the client keeps it
 // alive; an Upgrade to /ws becomes a WebSocketSession. One request at a time: the next is
 // read only once the answer is written, so a client cannot queue work on the server.
+#include "access_control.hpp"
 #include "broadcast.hpp"
 #include "connection_limit.hpp"
 #include "limits.hpp"
@@ -29,6 +30,7 @@ struct SessionShared {
   const Router& router;
   Broadcast& broadcast;
   const Limits& limits;
+  const AccessPolicy& access;
   std::shared_ptr<const std::string> hello;  // the first WebSocket message
 };
 

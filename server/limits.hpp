@@ -9,11 +9,14 @@ namespace bopbop::server {
 struct Limits {
   std::size_t body = 64 * 1024;             // bytes of a request body: 413 beyond
   std::size_t header = 8 * 1024;            // bytes of a request's start line and headers: 431 beyond
-  std::chrono::seconds idle{30};            // an HTTP connection waiting for (or sending) a request
+  // An HTTP connection waiting for a request, or sending one (its header and body together: a
+  // client trickling bytes is cut at this time, slowloris or not), or not reading an answer.
+  std::chrono::seconds idle{30};
   std::chrono::seconds websocket_idle{30};  // a WebSocket client that answers no ping in this time is closed
   int connections = 512;                    // open TCP connections: 503 beyond
-  std::size_t queued_messages = 8;          // per WebSocket client; the oldest state frames are dropped beyond
+  std::size_t queued_messages = 32;         // per WebSocket client (0.53 s of frames); the oldest state frames are dropped beyond
   std::size_t client_message = 4096;        // bytes of a message from a WebSocket client
+  int solves_waiting = 8;                   // solves (PUT /api/gait, POST /api/solve) running or queued: 429 beyond
   int sweeps_running = 2;                   // sweep jobs solving at once: 429 beyond
   std::size_t sweep_points = 200;           // grid points of one sweep: 400 beyond
   std::size_t sweeps_kept = 32;             // finished sweep jobs remembered (the oldest forgotten)

@@ -1,5 +1,6 @@
 #include "openapi.hpp"
 
+#include "access_control.hpp"
 #include "routes.hpp"
 #include "solution_io.hpp"
 
@@ -117,6 +118,45 @@ json sweep_schemas() {
           {"SweepList", object({{"sweeps", array_of(ref("Sweep"))}})}};
 }
 
+// figures.json of `bopbop figures` (docs/results.md, "The data for the web analysis view").
+json figures_schema() {
+  const json text = {{"type", "string"}}, numbers = array_of(json{{"type", "number"}});
+  json series = object({{"label", text},
+                        {"axis", {{"type", "string"}, {"enum", {"y", "y2"}}}},
+                        {"dashed", {{"type", "boolean"}}},
+                        {"points", {{"type", "boolean"}, {"description", "mark the grid points"}}},
+                        {"x", numbers},
+                        {"y", numbers}});
+  json marker = object(
+      {{"axis", {{"type", "string"}, {"enum", {"x", "y2"}}}}, {"value", {{"type", "number"}}}, {"label", text}});
+  json panel = object({{"title", text},
+                       {"x_label", text},
+                       {"y_label", text},
+                       {"y2_label", text},
+                       {"y2_range", numbers},
+                       {"markers", array_of(marker)},
+                       {"series", array_of(series)}});
+  json figure = object({{"id", text},
+                        {"number", {{"type", "integer"}, {"description", "the paper's figure, 4 to 7"}}},
+                        {"title", text},
+                        {"paper_caption", text},
+                        {"columns", array_of(object({{"name", text}, {"unit", text}, {"meaning", text}}))},
+                        {"panels", array_of(panel)}});
+  json claim = object({{"figure", {{"type", "integer"}}},
+                       {"verdict", {{"type", "string"}, {"enum", {"holds", "partly", "not reproduced"}}}},
+                       {"paper", text},
+                       {"bopbop", text}});
+  json document =
+      object({{"source", text},
+              {"robot", text},
+              {"reference_gait", ref("GaitParameters")},
+              {"figures", array_of(figure)},
+              {"claims", array_of(claim)},
+              {"infeasible", array_of(object({{"gait", ref("GaitParameters")}, {"error", ref("ErrorDetail")}}))}});
+  document["description"] = "Series values are in the units their labels name (degrees for trunk angles), else SI.";
+  return document;
+}
+
 json other_schemas() {
   json detail =
       object({{"code", {{"type", "string"}}}, {"message", {{"type", "string"}}}, {"field", {{"type", "string"}}}},
@@ -151,6 +191,7 @@ json other_schemas() {
           {"Preset", object({{"name", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]{1,64}$"}}},
                              {"gait", ref("GaitParameters")}})},
           {"PresetList", object({{"presets", array_of(ref("Preset"))}})},
+          {"Figures", figures_schema()},
           {"OpenApi", {{"type", "object"}}}};
 }
 
@@ -161,7 +202,8 @@ const std::map<int, const char*> kErrorMeaning = {
     {413, "body larger than 64 KiB"},
     {415, "body not sent as application/json"},
     {422, "well-formed but infeasible: no periodic gait (the reason is given); nothing changed"},
-    {429, "over a limit (sweeps running, presets kept)"},
+    {401, "the server has an access token and the request did not carry it (Authorization: Bearer)"},
+    {429, "over a limit (solves waiting, sweeps running, presets kept); Retry-After when it is temporary"},
 };
 
 json path_parameters(const std::string& path) {
@@ -184,7 +226,9 @@ json operation(const Route& route) {
   if (!route.response_schema.empty())
     success["content"] = {{"application/json", {{"schema", ref(route.response_schema)}}}};
   json responses = {{std::to_string(route.success), success}};
-  for (int status : route.errors)
+  std::vector<int> errors = route.errors;
+  if (changes_state(route.method)) errors.push_back(401);  // every change, when the server has a token
+  for (int status : errors)
     responses[std::to_string(status)] = {{"description", kErrorMeaning.at(status)},
                                          {"content", {{"application/json", {{"schema", ref("Error")}}}}}};
   op["responses"] = responses;

@@ -23,6 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kExtension = ".json";
+constexpr const char* kTemporary = ".tmp";  // .{name}.json.tmp{pid}.{serial}, hidden from the listing
+constexpr int kDirectory = O_RDONLY | O_DIRECTORY | O_CLOEXEC;
 
 [[noreturn]] void throw_errno(const std::string& what) {
   throw std::system_error(errno, std::generic_category(), what);
@@ -50,7 +52,7 @@ void fsync_path(const fs::path& path, int flags) {
 // over the target, then fsync the folder so that the rename itself survives a power cut.
 void write_atomically(const fs::path& target, const std::string& text) {
   static std::atomic<unsigned> serial{0};
-  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" +
+  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + kTemporary +
                                                      std::to_string(::getpid()) + "." + std::to_string(serial++));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) throw_errno("create " + temporary.string());
@@ -67,7 +69,28 @@ void write_atomically(const fs::path& target, const std::string& text) {
     ::unlink(temporary.c_str());
     throw_errno("rename to " + target.string());
   }
-  fsync_path(target.parent_path(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  fsync_path(target.parent_path(), kDirectory);
+}
+
+// The folder and any missing parent, each created then synced into its parent: without that, a
+// power cut after the first acknowledged PUT could lose the new folder and every preset in it.
+void create_durably(const fs::path& folder) {
+  if (fs::exists(folder)) return;
+  create_durably(folder.parent_path());
+  fs::create_directory(folder);
+  fsync_path(folder.parent_path(), kDirectory);
+}
+
+// A server killed between creating its temporary file and renaming it leaves the file behind.
+// It is never a preset (hidden), but it would pile up, and a later server with the same process
+// id (the container's PID 1) at the same serial could not create its own (O_EXCL): 500 on PUT.
+void remove_temporaries(const fs::path& folder) {
+  const std::string marker = std::string(kExtension) + kTemporary;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.front() == '.' && name.find(marker) != std::string::npos && entry.is_regular_file())
+      fs::remove(entry.path());
+  }
 }
 
 bool is_preset_file(const fs::directory_entry& entry) {
@@ -77,8 +100,10 @@ bool is_preset_file(const fs::directory_entry& entry) {
 
 }  // namespace
 
-PresetStore::PresetStore(fs::path folder, std::size_t max_presets) : folder_(std::move(folder)), max_(max_presets) {
-  fs::create_directories(folder_);
+PresetStore::PresetStore(fs::path folder, std::size_t max_presets)
+    : folder_(fs::absolute(folder).lexically_normal()), max_(max_presets) {
+  create_durably(folder_);
+  remove_temporaries(folder_);
 }
 
 void PresetStore::check_name(const std::string& name) {
@@ -144,7 +169,7 @@ bool PresetStore::remove(const std::string& name) {
   check_name(name);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!fs::remove(file_of(name))) return false;
-  fsync_path(folder_, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  fsync_path(folder_, kDirectory);
   return true;
 }
 

@@ -16,7 +16,9 @@ namespace bopbop::server {
 
 class PresetStore {
  public:
-  PresetStore(std::filesystem::path folder, std::size_t max_presets);  // creates the folder
+  // Creates the folder (made absolute) if missing, and removes the temporary files of a server
+  // killed mid-write.
+  PresetStore(std::filesystem::path folder, std::size_t max_presets);
 
   // A name is 1 to 64 of A-Z a-z 0-9 _ - (so that it is a safe file name): ApiError 400 otherwise.
   static void check_name(const std::string& name);

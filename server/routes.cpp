@@ -1,5 +1,7 @@
 #include "routes.hpp"
 
+#include "cached_body.hpp"
+#include "figure_files.hpp"
 #include "model_json.hpp"
 #include "openapi.hpp"
 #include "solution_io.hpp"
@@ -54,35 +56,8 @@ std::optional<std::vector<std::string>> match(const std::vector<std::string>& pa
   return params;
 }
 
-bool is_json(const std::string& content_type) {
-  std::string type = lowercase(content_type.substr(0, content_type.find(';')));
-  type.erase(std::remove(type.begin(), type.end(), ' '), type.end());
-  return type == "application/json";
-}
-
 ApiError invalid(const std::string& field, const std::string& message) {
   return ApiError(400, "invalid_parameter", message, field);
-}
-
-// The body as a JSON object; null when empty and allowed to be.
-json body_of(const ApiRequest& request, bool required) {
-  if (request.body.empty()) {
-    if (required) throw ApiError(400, "malformed_json", "the request needs a JSON object as its body");
-    return nullptr;
-  }
-  if (!is_json(request.content_type))
-    throw ApiError(
-        415, "unsupported_media_type",
-        "the body must be JSON, sent with Content-Type: application/json (got '" + request.content_type + "')");
-  json body;
-  try {
-    body = json::parse(request.body);
-  } catch (const json::parse_error& e) {
-    throw ApiError(400, "malformed_json", std::string("the body is not valid JSON: ") + e.what());
-  }
-  if (!body.is_object())
-    throw ApiError(400, "malformed_json", std::string("the body must be a JSON object, got ") + body.type_name());
-  return body;
 }
 
 void only_fields(const json& body, std::initializer_list<const char*> accepted) {
@@ -166,7 +141,8 @@ ApiResponse accepted(const json& command) {
 // The handlers, one per route. Each validates everything before it changes anything.
 class Router::Handlers {
  public:
-  explicit Handlers(ServerContext& c) : c_(c), model_body_(model_to_json(c.robot.model).dump()) {}
+  explicit Handlers(ServerContext& c)
+      : c_(c), model_body_(model_to_json(c.robot.model).dump()), figures_(paper_figures_body(c.robot), c.off_loop) {}
 
   std::atomic<long> requests{0};
 
@@ -183,9 +159,9 @@ class Router::Handlers {
   // only a solved gait reaches the Director, so a refused one leaves the walk untouched.
   void put_gait(Call& call) {
     const std::shared_ptr<const Solution> latest = latest_gait();
-    GaitParameters gait = gait_from_json(body_of(call.request, true), latest->gait);
+    GaitParameters gait = gait_from_json(json_body(call.request, true), latest->gait);
     validate(gait, c_.robot.model.sole);
-    off_loop(call, [this, gait, latest] {
+    solve_on_worker(call, [this, gait, latest] {
       Solution solution;
       try {
         solution = solve_warm(gait, *latest);
@@ -214,13 +190,13 @@ class Router::Handlers {
   }
 
   void solve(Call& call) {
-    const json body = body_of(call.request, false);
+    const json body = json_body(call.request, false);
     const GaitParameters gait = body.is_null() ? GaitParameters{} : gait_from_json(body);
     validate(gait, c_.robot.model.sole);
     SolveOptions options;
     for (const auto& [key, value] : query_of(call.request.query, {"rate"})) options.rate = rate_of(value);
     const bool csv = lowercase(call.request.accept).find("text/csv") != std::string::npos;
-    off_loop(call, [this, gait, options, csv] {
+    solve_on_worker(call, [this, gait, options, csv] {
       const Solution solution = timed_solve(gait, options);
       if (!csv) return json_response(200, solution_to_json(solution, c_.robot.model));
       std::ostringstream out;
@@ -233,7 +209,7 @@ class Router::Handlers {
   }
 
   void start_sweep(Call& call) {
-    const json body = body_of(call.request, true);
+    const json body = json_body(call.request, true);
     only_fields(body, {"parameter", "from", "to", "step", "gait"});
     for (const char* field : {"parameter", "from", "to", "step"})
       if (!body.contains(field)) throw invalid(field, std::string(field) + " is required");
@@ -285,7 +261,7 @@ class Router::Handlers {
   void get_sim(Call& call) { call.respond(json_response(200, sim_json(c_.live.status()))); }
 
   void put_sim(Call& call) {
-    const json body = body_of(call.request, true);
+    const json body = json_body(call.request, true);
     only_fields(body, {"paused", "speed"});
     if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4) or both");
     if (body.contains("paused") && !body.at("paused").is_boolean())
@@ -307,7 +283,7 @@ class Router::Handlers {
   }
 
   void reset(Call& call) {
-    const json body = body_of(call.request, false);
+    const json body = json_body(call.request, false);
     if (!body.is_null()) only_fields(body, {});
     Command command;
     command.kind = Command::reset;
@@ -316,7 +292,7 @@ class Router::Handlers {
   }
 
   void push(Call& call) {
-    const json body = body_of(call.request, true);
+    const json body = json_body(call.request, true);
     only_fields(body, {"force", "duration"});
     for (const char* field : {"force", "duration"})
       if (!body.contains(field)) throw invalid(field, std::string(field) + " is required");
@@ -361,6 +337,7 @@ class Router::Handlers {
                    {"clients_evicted", counters.clients_evicted.load()},
                    {"sweeps_running", c_.sweeps.running()},
                    {"solves", solves},
+                   {"solves_waiting", solves_waiting_.load()},
                    {"mean_solve_time", solves ? solve_seconds_.load() / static_cast<double>(solves) : 0.0}};
     call.respond(json_response(200, {{"director", director}, {"server", server}}));
   }
@@ -379,32 +356,49 @@ class Router::Handlers {
     call.respond(json_response(200, {{"name", name}, {"gait", gait_to_json(*gait)}}));
   }
 
-  // A partial body keeps the paper's reference values: a preset is complete on disk.
+  // A partial body keeps the paper's reference values: a preset is complete on disk. Writes
+  // and deletes (fsyncs: milliseconds to tens of them) run on a worker: on the I/O threads they
+  // stalled every WebSocket client (frames dropped at all of them, docs/reliability.md).
   void put_preset(Call& call) {
-    const std::string& name = call.params.at(0);
+    const std::string name = call.params.at(0);
     PresetStore::check_name(name);
-    const GaitParameters gait = gait_from_json(body_of(call.request, true));
+    const GaitParameters gait = gait_from_json(json_body(call.request, true));
     validate(gait, c_.robot.model.sole);
-    const bool created = c_.presets.put(name, gait);
-    ApiResponse response = json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
-    if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
-    call.respond(std::move(response));
+    on_worker(call, [this, name, gait] {
+      const bool created = c_.presets.put(name, gait);
+      ApiResponse response = json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
+      if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
+      return response;
+    });
   }
 
   void delete_preset(Call& call) {
-    const std::string& name = call.params.at(0);
-    if (!c_.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
-    ApiResponse response;
-    response.status = 204;
-    response.content_type.clear();
-    call.respond(std::move(response));
+    const std::string name = call.params.at(0);
+    PresetStore::check_name(name);
+    on_worker(call, [this, name] {
+      if (!c_.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
+      ApiResponse response;
+      response.status = 204;
+      response.content_type.clear();
+      return response;
+    });
   }
+
+  // figures.json of `bopbop figures`, made by the same function from the same study.
+  void figures(Call& call) { figures_.respond(call.respond, call.request.if_none_match); }
 
   void openapi(Call& call) { call.respond(raw_json(openapi_body)); }
 
   std::string openapi_body;  // made once the routes are known
 
  private:
+  static std::function<std::string()> paper_figures_body(const Robot& robot) {
+    return [&robot] {
+      const FigureStudy study = compute_figure_study(robot, paper_figure_settings());
+      return figures_json(study, read_claims(study), robot.model).dump();
+    };
+  }
+
   static ApiResponse raw_json(std::string body) {
     ApiResponse response;
     response.body = std::move(body);
@@ -465,7 +459,7 @@ class Router::Handlers {
 
   // `work` runs on a worker and returns the answer; what it throws becomes the error answer.
   template <class Work>
-  void off_loop(Call& call, Work work) {
+  void on_worker(Call& call, Work work) {
     c_.off_loop([respond = call.respond, work = std::move(work)]() mutable {
       ApiResponse response;
       try {
@@ -477,9 +471,34 @@ class Router::Handlers {
     });
   }
 
+  // A solve on a worker. Past limits.solves_waiting solves running or queued, a 429: the queue
+  // cannot grow unbounded.
+  template <class Work>
+  void solve_on_worker(Call& call, Work work) {
+    if (++solves_waiting_ > c_.limits.solves_waiting) {
+      --solves_waiting_;
+      throw ApiError::busy(429, "too_many_solves",
+                           "at most " + std::to_string(c_.limits.solves_waiting) +
+                               " solves run or wait at once; try again in a second",
+                           1);
+    }
+    on_worker(call, [this, work = std::move(work)]() mutable {
+      try {
+        ApiResponse response = work();
+        --solves_waiting_;
+        return response;
+      } catch (...) {
+        --solves_waiting_;
+        throw;
+      }
+    });
+  }
+
   ServerContext& c_;
   const std::string model_body_;
+  CachedBody figures_;  // GET /api/figures: two sweeps, made once on a worker
   std::atomic<long> solves_{0};
+  std::atomic<int> solves_waiting_{0};
   std::atomic<double> solve_seconds_{0.0};
 };
 
@@ -497,10 +516,10 @@ Router::Router(ServerContext& context) : context_(context), handlers_(std::make_
        "The live gait with its summary, and the one waiting for the next step boundary", "", "LiveGait", 200, {}},
       {"PUT", "/api/gait", bind(&Handlers::put_gait),
        "Set the live gait (partial bodies keep the other fields); solved first, taken at the next step boundary",
-       "GaitParameters", "SolvedGait", 200, {400, 413, 415, 422}},
+       "GaitParameters", "SolvedGait", 200, {400, 413, 415, 422, 429}},
       {"POST", "/api/solve", bind(&Handlers::solve),
        "Solve a gait (stateless); Accept: text/csv for CSV; ?rate=HZ (10 to 5000, default 250)",
-       "GaitParameters", "Solution", 200, {400, 413, 415, 422}, false},
+       "GaitParameters", "Solution", 200, {400, 413, 415, 422, 429}, false},
       {"POST", "/api/sweeps", bind(&Handlers::start_sweep),
        "Start a sweep job over step_period or step_length", "SweepRequest", "SweepStarted", 202, {400, 413, 415, 429}},
       {"GET", "/api/sweeps", bind(&Handlers::list_sweeps),
@@ -528,6 +547,9 @@ Router::Router(ServerContext& context) : context_(context), handlers_(std::make_
        "GaitParameters", "Preset", 200, {400, 413, 415, 429}},
       {"DELETE", "/api/presets/{name}", bind(&Handlers::delete_preset),
        "Delete a preset", "", "", 204, {400, 404}},
+      {"GET", "/api/figures", bind(&Handlers::figures),
+       "The paper's Figures 4 to 7 ready to draw: figures.json of bopbop figures; made once, then 304 on "
+       "If-None-Match with its ETag", "", "Figures", 200, {}},
       {"GET", "/api/openapi.json", bind(&Handlers::openapi),
        "This document", "", "OpenApi", 200, {}},
   };
@@ -538,9 +560,21 @@ Router::Router(ServerContext& context) : context_(context), handlers_(std::make_
 
 Router::~Router() = default;
 
+// Access first (api.md "Access"): an allow-listed origin gets CORS headers on every answer and
+// its preflight answered; a changing request without the token is 401 before anything is read.
 void Router::handle(const ApiRequest& request, Responder respond) const {
   ++handlers_->requests;
-  if (request.path == "/api" || request.path.rfind("/api/", 0) == 0) return dispatch_api(request, std::move(respond));
+  const bool is_api = request.path == "/api" || request.path.rfind("/api/", 0) == 0;
+  if (!request.origin.empty() && cross_origin_allowed(context_.access, request.origin)) {
+    respond = [respond = std::move(respond), origin = request.origin](ApiResponse response) {
+      add_cors_headers(response, origin);
+      respond(std::move(response));
+    };
+    if (is_api && request.method == "OPTIONS") return respond(preflight_response());
+  }
+  if (changes_state(request.method) && !authorized(context_.access, request.authorization))
+    return respond(unauthorized_response(request.method));
+  if (is_api) return dispatch_api(request, std::move(respond));
   if (request.path == "/ws") {
     ApiResponse response = error_response(
         ApiError(426, "upgrade_required", "/ws is a WebSocket: connect with an Upgrade: websocket request"));

@@ -3,6 +3,7 @@
 // OpenAPI document says of it, so that the document is made from the table and cannot drift.
 // Handlers validate, then post to the Director or hand a solve to a worker; none runs the
 // simulation itself.
+#include "access_control.hpp"
 #include "api_message.hpp"
 #include "connection_limit.hpp"
 #include "limits.hpp"
@@ -28,6 +29,7 @@ struct ServerContext {
   PresetStore& presets;
   const StaticFiles& web;
   const Limits& limits;
+  const AccessPolicy& access;
   const ConnectionLimit& connections;
   std::function<void(std::function<void()>)> off_loop;  // runs a job on a worker thread (solves)
   std::string session_id;                               // new per server start

@@ -36,6 +36,8 @@ struct ServeOptions {
   std::string web, data;
   int max_connections = 0;
   int threads = 1;  // I/O threads
+  std::chrono::seconds idle{30};
+  AccessPolicy access;
 };
 
 std::string data_folder(const Arguments& args) {
@@ -68,7 +70,9 @@ std::string url_of(const tcp::endpoint& endpoint) {
 // the io_context (and every session it still owns) goes before what the sessions refer to.
 struct Server {
   Server(const ServeOptions& options, Robot robot_in)
-      : robot(std::move(robot_in)),
+      : limits(limits_of(options)),
+        access(options.access),
+        robot(std::move(robot_in)),
         live(robot, initial_gait(robot), broadcast),
         sweeps(robot, limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         presets(options.data, limits.presets),
@@ -81,11 +85,12 @@ struct Server {
                 presets,
                 web,
                 limits,
+                access,
                 connections,
                 [this](std::function<void()> job) { net::post(solvers, std::move(job)); },
                 random_session_id()},
         router(context),
-        shared{router, broadcast, limits,
+        shared{router, broadcast, limits, access,
                std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id))},
         ioc(options.threads) {}
 
@@ -96,7 +101,14 @@ struct Server {
     solvers.join();
   }
 
-  Limits limits;
+  static Limits limits_of(const ServeOptions& options) {
+    Limits limits;
+    limits.idle = limits.websocket_idle = options.idle;
+    return limits;
+  }
+
+  const Limits limits;
+  const AccessPolicy access;
   Robot robot;
   Broadcast broadcast;
   LiveSimulation live;
@@ -163,6 +175,11 @@ void serve_until_stopped(Server& server, const ServeOptions& options, const Argu
   for (std::thread& t : io_threads) t.join();
 }
 
+std::string env_token() {
+  const char* token = std::getenv("BOPBOP_TOKEN");
+  return token ? token : "";
+}
+
 ServeOptions options_of(const Arguments& args) {
   ServeOptions options;
   beast::error_code ec;
@@ -172,6 +189,15 @@ ServeOptions options_of(const Arguments& args) {
   options.max_connections = args.integer("max-connections", 1, 100000);
   options.threads = args.has("threads") ? args.integer("threads", 1, 64)
                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.idle = std::chrono::seconds(args.integer("idle-timeout", 1, 3600));
+  options.access.token = args.has("token") ? args.text("token") : env_token();
+  if (!options.access.token.empty() && !token_well_formed(options.access.token))
+    throw UsageError("--token (or BOPBOP_TOKEN) must be 8 to 256 visible ASCII characters without spaces");
+  try {
+    options.access.origins = parse_origins(args.text("allow-origins"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--allow-origins: ") + e.what());
+  }
   options.web = args.text("web");
   options.data = data_folder(args);
   return options;
@@ -204,7 +230,20 @@ CommandEntry serve_command() {
             {"data", "DIR", "folder of the presets, created if missing",
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
-            {"threads", "N", "threads serving connections (1 to 64)", "one per core"}}},
+            {"threads", "N", "threads serving connections (1 to 64)", "one per core"},
+            {"idle-timeout", "S (seconds)",
+             "an HTTP client silent, or slow to send a request or read an answer, for this long is closed; a "
+             "WebSocket client answering no ping too (1 to 3600)",
+             "30"},
+            {"token", "TOKEN",
+             "access token (8 to 256 characters): PUT, POST and DELETE then need Authorization: Bearer TOKEN; "
+             "reading and watching stay open. The BOPBOP_TOKEN environment variable, which ps does not show, is "
+             "read when this is not given",
+             ""},
+            {"allow-origins", "LIST",
+             "comma-separated origins (https://host:port) besides the page's own that may open the WebSocket and "
+             "get CORS headers",
+             ""}}},
           run_serve};
 }
 

@@ -32,6 +32,8 @@ struct SweepJobs::Job {
 namespace {
 
 constexpr auto kAnnounceInterval = std::chrono::milliseconds(100);
+// A sweep at its point cap solves in about a second on two cores: a refused client may try again after this.
+constexpr int kSweepRetryAfter = 2;
 
 const char* state_name(int state) {
   static const char* names[] = {"running", "done", "cancelled"};
@@ -77,7 +79,7 @@ std::string SweepJobs::start(const std::string& parameter, const std::vector<Gai
   if (count_running() >= limits_.sweeps_running) {
     std::ostringstream out;
     out << "at most " << limits_.sweeps_running << " sweeps run at once; wait for one to finish or DELETE it";
-    throw ApiError(429, "too_many_sweeps", out.str());
+    throw ApiError::busy(429, "too_many_sweeps", out.str(), kSweepRetryAfter);
   }
   forget_old_jobs();
   auto job = std::make_shared<Job>();

@@ -47,7 +47,7 @@ void WebSocketSession::run(beast::http::request<beast::http::string_body> upgrad
   timeout.keep_alive_pings = true;
   ws_.set_option(timeout);
   ws_.set_option(websocket::stream_base::decorator(
-      [](websocket::response_type& response) { response.set(beast::http::field::server, "bopbop/" BOPBOP_VERSION); }));
+      [](websocket::response_type& response) { response.set(beast::http::field::server, "bopbop"); }));
   ws_.read_message_max(limits_.client_message);
   ws_.async_accept(upgrade, beast::bind_front_handler(&WebSocketSession::on_accept, shared_from_this()));
 }

@@ -1,19 +1,89 @@
-// The analysis view: a sweep over step period or step length (POST /api/sweeps) with a progress
-// bar, then mean power and energy per metre against the swept value (the paper's Figures 5 and
-// 7), and the pen paths of a few of the gaits side by side (Figures 4 and 6).
-import uPlot from 'uplot';
+// The analysis view. First the paper's Figures 4 to 7, drawn from GET /api/figures: the same
+// document `bopbop figures` writes as figures.json, so the page and the PNGs show the same
+// numbers. Under them, a sweep of the user's own over step period or step length
+// (POST /api/sweeps) with a progress bar, then mean power and energy per metre against the swept
+// value, and the pen paths of a few of its gaits. Both are drawn by figure_plot.js.
 import * as api from './api.js';
 import { clearErrors, showError } from './errors.js';
-import { drawPenPaths, penPath } from './penpaths.js';
+import { drawPanel } from './figure_plot.js';
 
 const PEN_PATHS = 5;  // gaits solved again with samples for the pen paths
 const POLL = 1000;    // ms: progress is also asked for, in case the stream is down
 const DEFAULTS = {
-  step_period: { from: 0.6, to: 1.0, step: 0.05, unit: 's', name: 'step period' },
-  step_length: { from: 0.1, to: 0.3, step: 0.02, unit: 'm', name: 'step length' },
+  step_period: { from: 0.6, to: 1.0, step: 0.05, unit: 's', name: 'step period', symbol: 'T' },
+  step_length: { from: 0.1, to: 0.3, step: 0.02, unit: 'm', name: 'step length', symbol: 'L' },
 };
 
-export class Analysis {
+function element(tag, className, text) {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+// The paper's figures, asked for when the view is first shown: the server makes them once (two
+// sweeps, 60 gaits, about a second) and answers from its cache after that.
+export class PaperFigures {
+  constructor(container, status) {
+    this.container = container;
+    this.status = status;
+    this.loading = null;
+  }
+
+  show() {
+    this.loading ??= this.load();
+  }
+
+  async load() {
+    this.setStatus('The server is solving the paper\'s two sweeps (60 gaits)…');
+    try {
+      this.draw(await api.get('/api/figures'));
+    } catch (error) {
+      this.loading = null;  // shown again, the view asks again
+      this.setStatus(`No figures: ${error.message}`, 'warn');
+    }
+  }
+
+  setStatus(text, kind = '') {
+    this.status.textContent = text;
+    this.status.dataset.kind = kind;
+  }
+
+  // One card per figure: its title, its panels, and what each claim of the paper comes to.
+  draw(doc) {
+    const drawn = [];
+    const cards = doc.figures.map((figure) => {
+      const card = element('figure', 'card paper-figure');
+      card.dataset.figure = figure.number;
+      const caption = element('figcaption');
+      caption.append(element('h3', '', figure.title), element('span', 'paper-caption', `The paper's caption: ${figure.paper_caption}`));
+      card.append(caption);
+      for (const panel of figure.panels) {
+        const plot = element('div', 'figure-plot');
+        card.append(plot);
+        drawn.push([plot, panel]);
+      }
+      const claims = element('ul', 'claims');
+      for (const claim of doc.claims.filter((c) => c.figure === figure.number)) {
+        const item = element('li');
+        item.append(element('strong', `verdict ${claim.verdict.replace(' ', '-')}`, `${claim.verdict[0].toUpperCase()}${claim.verdict.slice(1)}:`),
+          ` “${claim.paper}” BopBop: ${claim.bopbop}.`);
+        claims.append(item);
+      }
+      card.append(claims);
+      return card;
+    });
+    this.container.replaceChildren(...cards);
+    for (const [plot, panel] of drawn) drawPanel(plot, panel);  // in the page: their width is known
+    const { step_period: T, step_length: L } = doc.reference_gait;
+    const failed = doc.infeasible.map((r) => `T = ${r.gait.step_period} s, L = ${r.gait.step_length} m: ${r.error.message}`);
+    this.setStatus(`Solved around the paper's reference gait (T = ${T} s, L = ${L} m, its ZMP table): the data that `
+      + 'bopbop figures writes.' + (failed.length ? ` Left out, no gait: ${failed.join('; ')}.` : ''), failed.length ? 'warn' : 'ok');
+  }
+}
+
+// A sweep over the user's own range, around the gait being walked.
+export class Sweep {
   constructor(form, plotElement, penElement, openapi) {
     this.form = form;
     this.plotElement = plotElement;
@@ -29,7 +99,6 @@ export class Analysis {
     this.caption = plotElement.parentElement.querySelector('figcaption');
     this.job = null;  // {id, total}
     this.walking = null;
-    this.plot = null;
 
     this.parameter.addEventListener('change', () => this.chooseParameter());
     form.addEventListener('submit', (event) => {
@@ -39,7 +108,6 @@ export class Analysis {
     this.cancelButton.addEventListener('click', () => {
       if (this.job) api.del(`/api/sweeps/${this.job.id}`).catch((error) => showError(this.form, error));
     });
-    new ResizeObserver(() => this.fitPlot()).observe(plotElement);
     this.chooseParameter();
   }
 
@@ -143,48 +211,43 @@ export class Analysis {
 
   plotSweep(parameter, solved) {
     const { unit, name } = DEFAULTS[parameter];
-    const data = [
-      solved.map((r) => r.gait[parameter]),
-      solved.map((r) => r.summary.mean_power),
-      solved.map((r) => r.summary.energy_per_metre),
-    ];
-    this.caption.textContent = `Mean required power (W) and energy per metre (J/m) against ${name} (${unit}) — the paper's Figure ${parameter === 'step_period' ? 5 : 7}`;
-    this.plot?.destroy();
-    this.plot = new uPlot({
-      width: Math.max(this.plotElement.clientWidth, 200),
-      height: Math.max(this.plotElement.clientHeight - 30, 150),
-      scales: { x: { time: false }, W: {}, J: {} },
-      series: [
-        { label: `${name} (${unit})` },
-        { label: 'mean power (W)', scale: 'W', stroke: '#d9480f', width: 2, points: { show: true } },
-        { label: 'energy per metre (J/m)', scale: 'J', stroke: '#2458c6', width: 2, points: { show: true } },
-      ],
-      axes: [
-        { label: `${name} (${unit})` },
-        { scale: 'W', label: 'W', stroke: '#d9480f' },
-        { scale: 'J', label: 'J/m', side: 1, stroke: '#2458c6', grid: { show: false } },
-      ],
-    }, data, this.plotElement);
+    const x = solved.map((r) => r.gait[parameter]);
+    const curve = (label, axis, field) => ({ label, axis, dashed: false, points: true, x, y: solved.map((r) => r.summary[field]) });
+    this.caption.textContent = `Mean required power and energy per metre against ${name}, as in the paper's Figure ${parameter === 'step_period' ? 5 : 7}`;
+    drawPanel(this.plotElement, {
+      title: '',
+      x_label: `${name} (${unit})`,
+      y_label: 'mean required power (W)',
+      y2_label: 'energy per metre (J/m)',
+      markers: [],
+      series: [curve('mean required power (W, left axis)', 'y', 'mean_power'),
+        curve('energy per metre (J/m, right axis)', 'y2', 'energy_per_metre')],
+    });
   }
 
-  fitPlot() {
-    if (!this.plot || this.plotElement.clientWidth === 0) return;
-    const legend = this.plotElement.querySelector('.u-legend');
-    this.plot.setSize({ width: this.plotElement.clientWidth, height: Math.max(this.plotElement.clientHeight - (legend?.offsetHeight ?? 0), 150) });
-  }
-
-  // A few gaits evenly along the sweep, solved again with their samples.
+  // A few gaits evenly along the sweep, solved again with their samples: the pen over one step on
+  // the horizontal plane, as the samples give it (support-foot frame).
   async plotPenPaths(parameter, solved) {
     const count = Math.min(PEN_PATHS, solved.length);
     const picked = [...new Set(Array.from({ length: count }, (_, i) => Math.round((i * (solved.length - 1)) / Math.max(count - 1, 1))))]
       .map((i) => solved[i]);
-    const { unit } = DEFAULTS[parameter];
+    const { unit, symbol } = DEFAULTS[parameter];
     try {
       const solutions = await Promise.all(picked.map((r) => api.post('/api/solve?rate=100', r.gait)));
-      drawPenPaths(this.penElement, solutions.map((s, i) => ({
-        label: `${parameter === 'step_period' ? 'T' : 'L'} = ${picked[i].gait[parameter].toFixed(3)} ${unit}`,
-        points: penPath(s),
-      })));
+      drawPanel(this.penElement, {
+        title: '',
+        x_label: 'forward x (m), from the support foot',
+        y_label: 'lateral y (m), + left',
+        markers: [],
+        series: solutions.map((s, i) => ({
+          label: `${symbol} = ${picked[i].gait[parameter].toFixed(3)} ${unit}`,
+          axis: 'y',
+          dashed: false,
+          points: false,
+          x: s.samples.pen.map((p) => p[0]),
+          y: s.samples.pen.map((p) => p[1]),
+        })),
+      });
     } catch (error) {
       showError(this.form, error);
     }

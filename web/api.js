@@ -1,5 +1,6 @@
 // The REST API of api.md over fetch. Every failure becomes an ApiError carrying the server's
 // own code, message and field, so that a control can show exactly what the server said.
+import { askForToken, forgetToken, keepToken, savedToken } from './token.js';
 
 export class ApiError extends Error {
   constructor(status, { code = 'error', message = 'request failed', field = '' } = {}) {
@@ -10,18 +11,17 @@ export class ApiError extends Error {
   }
 }
 
+// A change the server refuses for want of its access token (401) asks for the token and is
+// sent again with it; cancelling the question gives the 401's error.
 export async function request(method, path, body) {
-  // A GET carries no extra header, so that it matches the page's <link rel="preload"> and reuses it.
-  const init = { method };
-  if (body !== undefined) {
-    init.headers = { 'Content-Type': 'application/json' };
-    init.body = JSON.stringify(body);
-  }
-  let response;
-  try {
-    response = await fetch(path, init);
-  } catch {
-    throw new ApiError(0, { code: 'unreachable', message: 'the server cannot be reached' });
+  let token = savedToken();
+  let response = await send(method, path, body, token);
+  while (response.status === 401) {
+    if (token) forgetToken();
+    token = await askForToken(Boolean(token));
+    if (token === null) break;
+    response = await send(method, path, body, token);
+    if (response.status !== 401) keepToken(token);
   }
   const text = await response.text();
   let data = null;
@@ -34,6 +34,21 @@ export async function request(method, path, body) {
   }
   if (!response.ok) throw new ApiError(response.status, data?.error ?? { message: `${method} ${path}: HTTP ${response.status}` });
   return data;
+}
+
+async function send(method, path, body, token) {
+  // A GET carries no extra header, so that it matches the page's <link rel="preload"> and reuses it.
+  const init = { method, headers: {} };
+  if (body !== undefined) {
+    init.headers['Content-Type'] = 'application/json';
+    init.body = JSON.stringify(body);
+  }
+  if (token && method !== 'GET') init.headers.Authorization = `Bearer ${token}`;
+  try {
+    return await fetch(path, init);
+  } catch {
+    throw new ApiError(0, { code: 'unreachable', message: 'the server cannot be reached' });
+  }
 }
 
 export const get = (path) => request('GET', path);

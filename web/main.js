@@ -1,7 +1,7 @@
 // BopBop's page: fetches the model and the live gait, builds the view and the controls, then
 // draws what the WebSocket stream sends. Each module has one job; this one only wires them.
 import * as api from './api.js';
-import { Analysis } from './analysis.js';
+import { PaperFigures, Sweep } from './analysis.js';
 import { CameraRig } from './cameras.js';
 import { StreamClient } from './client.js';
 import { ConnectionIndicator } from './connection.js';
@@ -101,15 +101,19 @@ async function start() {
   const gaitControls = new GaitControls($('gait-form'), model, openapi, (rows) => marks.setSchedule(rows, walkingPeriod));
   const presets = new Presets($('presets'), gaitControls);
   const sim = new SimControls($('sim'), openapi);
-  const analysis = new Analysis($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
-  const tabs = new Tabs(document.querySelector('.tabs'), () => viewer.onWindowResize());
+  const paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
+  const sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
+  const tabs = new Tabs(document.querySelector('.tabs'), (panel) => {
+    viewer.onWindowResize();
+    if (panel === 'analysis') paperFigures.show();
+  });
 
   // solved: {gait, summary, support_foot} of the gait being walked; pending: the one waiting.
   const showWalking = (solved) => {
     walkingPeriod = solved.gait.step_period;
     summary.show(solved);
     gaitControls.walkingGait(solved.gait);
-    analysis.walkingGait(solved.gait);
+    sweep.walkingGait(solved.gait);
   };
   const refreshGait = async () => {
     const live = await api.get('/api/gait');
@@ -158,7 +162,7 @@ async function start() {
         summary.showPending(message);
       }
     })
-    .on('sweep', (message) => analysis.onMessage(message))
+    .on('sweep', (message) => sweep.onMessage(message))
     .on('error', (message) => {
       if (message.code === 'infeasible') gaitControls.setStatus(message.message, 'warn');
       else connection.show('failed', message.message);

@@ -1,12 +1,16 @@
 // WebSocket load on a running `bopbop serve`: N clients on /ws at once, each reading every
 // frame; reports the interval between state frames as the clients see them (p50, p99, max),
 // the frames each client got per second, and the server's CPU over the same window (from
-// /api/stats: the load client's own CPU is not counted).
+// /api/stats: the load client's own CPU is not counted). Each client also checks that the
+// state frames' `index` goes up by exactly one from the first frame it got on: `frames_lost`
+// counts the indices skipped (frames the server dropped for it), `sequence_errors` the frames
+// whose index was not the previous one plus one.
 //
 //   ws_load [--url http://127.0.0.1:8080] [--clients 200] [--seconds 20]
 //
-// Plain sockets and epoll, no JSON parsing of frames: only their arrival times matter, and a
-// client that spends its time parsing would measure itself rather than the server.
+// Plain sockets and epoll, no JSON parsing of frames (the index is read from its fixed place at
+// the start): only their arrival times and order matter, and a client that spends its time
+// parsing would measure itself rather than the server.
 #include <nlohmann/json.hpp>
 
 #include <arpa/inet.h>
@@ -18,8 +22,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -109,6 +115,8 @@ class Client {
   }
   int fd() const { return fd_; }
   std::vector<Clock::time_point>& arrivals() { return arrivals_; }
+  long frames_lost() const { return frames_lost_; }
+  long sequence_errors() const { return sequence_errors_; }
 
   // Everything readable now; false when the server closed the connection.
   bool read(Clock::time_point now) {
@@ -124,7 +132,8 @@ class Client {
 
  private:
   void cut_frames(Clock::time_point now) {
-    static const std::string kState = "{\"type\":\"state\"";
+    // frame_json.cpp writes the index first, right after the type.
+    static const std::string kState = "{\"type\":\"state\",\"index\":";
     std::size_t start = 0;
     for (;;) {
       const std::size_t available = buffer_.size() - start;
@@ -144,11 +153,23 @@ class Client {
       }
       if (available < header + length) break;
       const std::size_t payload = start + header;
-      if (opcode == 0x1 && buffer_.compare(payload, kState.size(), kState) == 0) arrivals_.push_back(now);
+      if (opcode == 0x1 && buffer_.compare(payload, kState.size(), kState) == 0) {
+        arrivals_.push_back(now);
+        // The whole frame is in the buffer, and its digits end at the next ','.
+        check_sequence(std::strtol(buffer_.data() + payload + kState.size(), nullptr, 10));
+      }
       if (opcode == 0x9) pong(buffer_.substr(payload, length));
       start = payload + length;
     }
     buffer_.erase(0, start);
+  }
+
+  void check_sequence(long index) {
+    if (last_index_ >= 0 && index != last_index_ + 1) {
+      ++sequence_errors_;
+      frames_lost_ += std::max(0L, index - last_index_ - 1);
+    }
+    last_index_ = index;
   }
 
   // A client must mask what it sends; a zero mask leaves the payload as it is.
@@ -160,6 +181,8 @@ class Client {
   int fd_;
   std::string buffer_;
   std::vector<Clock::time_point> arrivals_;
+  long last_index_ = -1;
+  long frames_lost_ = 0, sequence_errors_ = 0;
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -207,7 +230,11 @@ int main(int argc, char** argv) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
 
     std::vector<double> intervals, rates;
+    long frames_lost = 0, sequence_errors = 0, clients_losing = 0;
     for (Client& c : clients) {
+      frames_lost += c.frames_lost();
+      sequence_errors += c.sequence_errors();
+      clients_losing += c.sequence_errors() > 0 ? 1 : 0;
       const auto& a = c.arrivals();
       for (std::size_t i = 1; i < a.size(); ++i)
         intervals.push_back(std::chrono::duration<double, std::milli>(a[i] - a[i - 1]).count());
@@ -220,6 +247,8 @@ int main(int argc, char** argv) {
                                    {"seconds", elapsed},
                                    {"frames_per_client_per_s",
                                     {{"min", *std::min_element(rates.begin(), rates.end())},
+                                     {"mean", std::accumulate(rates.begin(), rates.end(), 0.0) /
+                                                  static_cast<double>(rates.size())},
                                      {"max", *std::max_element(rates.begin(), rates.end())}}},
                                    {"frame_interval_ms",
                                     {{"p50", percentile(intervals, 50)},
@@ -228,6 +257,9 @@ int main(int argc, char** argv) {
                                    {"server_cpu_cores", delta("server", "cpu_seconds") / elapsed},
                                    {"director_modules_cpu_cores", (module_cpu(after) - module_cpu(before)) / elapsed},
                                    {"frames_dropped", delta("server", "frames_dropped")},
+                                   {"frames_lost", frames_lost},
+                                   {"sequence_errors", sequence_errors},
+                                   {"clients_losing_frames", clients_losing},
                                    {"overruns", delta("director", "overruns")}};
     std::cout << result.dump(2) << "\n";
     return 0;

@@ -96,6 +96,22 @@ class Server:
         return WebSocket("127.0.0.1", self.port, **options)
 
 
+def raw_request(port, text, timeout=5):
+    """Sends bytes as they are (no client-side normalisation of the path) and returns the answer."""
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as sock:
+        sock.sendall(text.encode() if isinstance(text, str) else text)
+        data = b""
+        while True:
+            chunk = sock.recv(65536)
+            if not chunk:
+                return data
+            data += chunk
+
+
+def status_of(answer):
+    return int(answer.split(b" ", 2)[1])
+
+
 class ServerTestCase(unittest.TestCase):
     """A test case with one real server, started for the whole class."""
 
@@ -123,15 +139,17 @@ def make_web(folder):
 class WebSocket:
     """A WebSocket client of /ws: reads frames, answers pings, masks what it sends."""
 
-    def __init__(self, host, port, path="/ws", receive_buffer=None, timeout=10):
+    def __init__(self, host, port, path="/ws", receive_buffer=None, timeout=10, origin=None):
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         if receive_buffer:
             self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, receive_buffer)
         self.sock.settimeout(timeout)
         self.sock.connect((host, port))
         key = base64.b64encode(os.urandom(16)).decode()
-        self.sock.sendall(("GET %s HTTP/1.1\r\nHost: %s:%d\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
-                           "Sec-WebSocket-Key: %s\r\nSec-WebSocket-Version: 13\r\n\r\n" % (path, host, port, key)).encode())
+        origin_line = "Origin: %s\r\n" % origin if origin else ""
+        self.sock.sendall(("GET %s HTTP/1.1\r\nHost: %s:%d\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n%s"
+                           "Sec-WebSocket-Key: %s\r\nSec-WebSocket-Version: 13\r\n\r\n"
+                           % (path, host, port, origin_line, key)).encode())
         self.buffer = b""
         head = self._read_until(b"\r\n\r\n").decode()
         self.status = int(head.split()[1])

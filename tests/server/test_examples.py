@@ -41,7 +41,8 @@ class Examples(unittest.TestCase):
         result = subprocess.run(["bash", os.path.join(SOURCE, "examples", "curl.sh"), self.url],
                                 capture_output=True, text=True, timeout=120)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        for expected in (" -> 400", " -> 415", " -> 422", " -> 405", "step_period,step_length,converged"):
+        for expected in (" -> 400", " -> 415", " -> 422", " -> 405", "step_period,step_length,converged",
+                         "figures: 4 figures", "again with its ETag -> 304"):
             self.assertIn(expected, result.stdout)
 
 

@@ -1,6 +1,6 @@
 """Serving and running: static files from web/ only (MIME types, no listing, no way out),
-the limits on headers and connections, the access log, presets kept across a restart, and the
-command line of `bopbop serve` (issue 4)."""
+the access log, presets kept across a restart, and the command line of `bopbop serve`
+(issue 4). The limits are test_limits.py's."""
 import os
 import shutil
 import socket
@@ -9,23 +9,7 @@ import tempfile
 import time
 import unittest
 
-from bopbop_server import BOPBOP, Server
-
-
-def raw_request(port, text, timeout=5):
-    """Sends bytes as they are (no client-side normalisation of the path) and returns the answer."""
-    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as sock:
-        sock.sendall(text.encode() if isinstance(text, str) else text)
-        data = b""
-        while True:
-            chunk = sock.recv(65536)
-            if not chunk:
-                return data
-            data += chunk
-
-
-def status_of(answer):
-    return int(answer.split(b" ", 2)[1])
+from bopbop_server import BOPBOP, Server, raw_request, status_of
 
 
 class StaticFiles(unittest.TestCase):
@@ -71,43 +55,14 @@ class StaticFiles(unittest.TestCase):
             self.assertNotIn(b"root:", answer, path)
 
 
-class Limits(unittest.TestCase):
+class AccessLog(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.server = Server(extra=["--max-connections", "3"]).start()
+        cls.server = Server().start()
 
     @classmethod
     def tearDownClass(cls):
         cls.server.stop()
-
-    def test_header_over_8_kib_is_431(self):
-        answer = raw_request(self.server.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nX-Big: %s\r\n\r\n" % ("a" * 9000))
-        self.assertEqual(status_of(answer), 431)
-        self.assertIn(b"header_too_large", answer)
-
-    def test_chunked_body_over_64_kib_is_413(self):
-        chunk = b"x" * 4096
-        body = b"".join(b"%x\r\n%s\r\n" % (len(chunk), chunk) for _ in range(17)) + b"0\r\n\r\n"
-        answer = raw_request(self.server.port, b"PUT /api/gait HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                                               b"Transfer-Encoding: chunked\r\n\r\n" + body)
-        self.assertEqual(status_of(answer), 413)
-
-    def test_not_http_is_400(self):
-        self.assertEqual(status_of(raw_request(self.server.port, "HELLO\r\n\r\n")), 400)
-
-    def test_connections_past_the_cap_get_503(self):
-        time.sleep(0.2)  # the other tests' connections are gone
-        held = [socket.create_connection(("127.0.0.1", self.server.port)) for _ in range(3)]
-        try:
-            time.sleep(0.2)
-            answer = raw_request(self.server.port, "GET /api/health HTTP/1.1\r\nHost: x\r\n\r\n")
-            self.assertEqual(status_of(answer), 503)
-            self.assertIn(b"too_many_connections", answer)
-        finally:
-            for sock in held:
-                sock.close()
-        time.sleep(0.2)
-        self.assertEqual(self.server.request("GET", "/api/health")[0], 200)
 
     def test_one_access_log_line_per_request(self):
         self.server.request("GET", "/api/health?probe=log")

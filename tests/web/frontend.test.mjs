@@ -25,6 +25,9 @@ describe('BopBop in the browser', () => {
   });
 
   const hudTime = async () => Number(await page.locator('#hud-time').textContent());
+  // The series named in a uPlot legend, without the x axis's entry (shown when values follow the cursor).
+  const seriesLegend = async (plot, xLabel) => (await plot.locator('.u-legend .u-series .u-label').allTextContents())
+    .filter((label) => label !== xLabel);
   const canvasShot = async (name) => {
     await page.waitForTimeout(150);  // a frame or two to draw the last change
     return screenshot(page.locator('#scene'), name);
@@ -235,12 +238,45 @@ describe('BopBop in the browser', () => {
       assert.ok(fit.applyVisible, `Apply in view at ${width}x${height}`);
       await screenshot(page, `page-${width}x${height}`);
     }
-    copyFileSync(path.join(artifacts, 'page-1920x1080.png'), path.join(root, 'docs', 'screenshot.png'));
+    // The README's screenshot, renewed only when asked for: a test run leaves the source tree as it was.
+    if (process.env.UPDATE_SCREENSHOT) copyFileSync(path.join(artifacts, 'page-1920x1080.png'), path.join(root, 'docs', 'screenshot.png'));
     await page.setViewportSize({ width: 1600, height: 900 });
   });
 
-  test('a sweep runs and plots', async () => {
+  test('the analysis tab draws the paper\'s Figures 4 to 7 from GET /api/figures', async () => {
     await page.locator('#tab-analysis').click();
+    const cards = page.locator('#paper-figures .paper-figure');
+    await until(async () => (await cards.count()) === 4, { timeout: 60000, message: 'the four figures' });
+    assert.equal(await page.locator('#paper-status').getAttribute('data-kind'), 'ok');
+    const { body: doc } = await api(server, 'GET', '/api/figures');
+    // Pen paths at 6 step periods (Figure 4) and 5 step lengths (Figure 6, on the plane and fore-aft);
+    // three curves against the swept parameter in Figures 5 and 7.
+    assert.deepEqual(doc.figures.map((f) => f.panels.map((p) => p.series.length)), [[6], [3], [5, 5], [3]]);
+    for (const [i, figure] of doc.figures.entries()) {
+      const card = cards.nth(i);
+      assert.match(await card.locator('h3').textContent(), new RegExp(`^Pires & Lima, Figure ${figure.number}, by BopBop: `));
+      const plots = card.locator('.figure-plot');
+      assert.equal(await plots.count(), figure.panels.length, `figure ${figure.number}: one plot per panel`);
+      for (const [j, panel] of figure.panels.entries()) {
+        const plot = plots.nth(j);
+        assert.deepEqual(await seriesLegend(plot, panel.x_label), panel.series.map((s) => s.label), `figure ${figure.number} legend`);
+        const described = await plot.locator('canvas').getAttribute('aria-label');  // uPlot draws the axis labels
+        for (const label of [panel.x_label, panel.y_label, panel.y2_label].filter(Boolean)) assert.ok(described.includes(label), `axis ${label}`);
+        // The curves are drawn: pixels of saturated colour, which the axes and grid (grey) have none of.
+        const coloured = await plot.locator('canvas').evaluate((canvas) => {
+          const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+          let count = 0;
+          for (let k = 0; k < data.length; k += 4) if (Math.max(data[k], data[k + 1], data[k + 2]) - Math.min(data[k], data[k + 1], data[k + 2]) > 80) count += 1;
+          return count;
+        });
+        assert.ok(coloured > 500, `figure ${figure.number} panel ${j}: ${coloured} coloured pixels`);
+      }
+      assert.equal(await card.locator('.claims li').count(), doc.claims.filter((c) => c.figure === figure.number).length);
+    }
+    await screenshot(page.locator('#paper-figures'), 'paper-figures');
+  });
+
+  test('a sweep of one\'s own runs and plots', async () => {
     await page.locator('#sweep-parameter').selectOption('step_length');
     await page.locator('#sweep-from').fill('0.18');
     await page.locator('#sweep-to').fill('0.22');
@@ -249,9 +285,12 @@ describe('BopBop in the browser', () => {
     await until(async () => /^(Done|Cancelled)/.test(await page.locator('#sweep-status').textContent()), { timeout: 60000, message: 'the sweep' });
     assert.match(await page.locator('#sweep-status').textContent(), /^Done: 3 gaits solved/);
     assert.equal(await page.locator('#sweep-progress').evaluate((p) => [p.value, p.max].join('/')), '3/3');
-    await until(async () => (await page.locator('#pen-paths canvas').count()) === 3, { timeout: 30000, message: 'the pen paths' });
-    assert.equal(await page.locator('#plot-sweep canvas').count(), 1);
-    await screenshot(page, 'analysis');
+    const pens = page.locator('#pen-paths');
+    await until(async () => (await pens.locator('.u-legend').count()) === 1, { timeout: 30000, message: 'the pen paths' });
+    assert.deepEqual(await seriesLegend(pens, 'forward x (m), from the support foot'), ['L = 0.180 m', 'L = 0.200 m', 'L = 0.220 m']);
+    assert.deepEqual(await seriesLegend(page.locator('#plot-sweep'), 'step length (m)'),
+      ['mean required power (W, left axis)', 'energy per metre (J/m, right axis)']);
+    await screenshot(page.locator('.own-sweep'), 'analysis');
     await page.locator('#tab-live').click();
   });
 

@@ -15,10 +15,10 @@ export const artifacts = path.join(root, 'build', 'web-artifacts');
 const binary = process.env.BOPBOP ?? path.join(root, 'build', 'release', 'server', 'bopbop');
 
 // Starts `bopbop serve` on `port` (0: a free one, read from what it prints) with its own presets
-// folder; resolves once it answers /api/health.
-export async function startServer({ port = 0, data } = {}) {
+// folder and any `extra` flags; resolves once it answers /api/health.
+export async function startServer({ port = 0, data, extra = [] } = {}) {
   const dataDir = data ?? mkdtempSync(path.join(tmpdir(), 'bopbop-web-data-'));
-  const child = spawn(binary, ['serve', '--host', '127.0.0.1', '--port', String(port), '--web', webDir, '--data', dataDir],
+  const child = spawn(binary, ['serve', '--host', '127.0.0.1', '--port', String(port), '--web', webDir, '--data', dataDir, ...extra],
     { stdio: ['ignore', 'pipe', 'pipe'] });
   let log = '';
   child.stderr.on('data', (chunk) => { log += chunk; });
