@@ -13,6 +13,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(BOPBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BOPBOP_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BOPBOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/testing.md)" OFF)
 include(CTest)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -23,11 +24,21 @@ find_package(Threads REQUIRED)
 add_library(bopbop_warnings INTERFACE)
 target_compile_options(bopbop_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(BOPBOP_SANITIZE)
-  # -Wno-maybe-uninitialized: GCC 12's instrumentation makes that warning fire inside
-  # libstdc++ (std::function in <regex>), not in our code.
+  # -fno-sanitize-recover=all: an undefined behaviour ends the program, so that a test fails.
   target_compile_options(bopbop_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+                         -fno-sanitize-recover=all)
   target_link_options(bopbop_warnings INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's instrumentation makes this warning fire inside libstdc++ (std::function in <regex>).
+    target_compile_options(bopbop_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
+endif()
+if(BOPBOP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BOPBOP_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage feedback from all of our code, not only the fuzz targets' own files.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(engine)

@@ -15,6 +15,7 @@ add_subdirectory(engine)
 add_subdirectory(server)
 add_subdirectory(figures)
 add_subdirectory(web)
+add_subdirectory(fuzz)
 
 # The command line, end to end.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:bopbop>)
