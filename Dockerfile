@@ -1,40 +1,60 @@
-# BopBop in a container: a build stage on debian:bookworm, a runtime stage on bookworm-slim with
-# only the binary, the front end (with its npm packages), the models and the runtime libraries.
+# BopBop in a container. Two build stages on debian:bookworm fetch the front end's npm packages
+# and compile the release binary; the runtime stage on bookworm-slim holds only the binary, web/
+# with those packages, models/ and the libraries the binary links. See docs/deploy.md.
 #   docker build -t bopbop . && docker run -p 8080:8080 -v bopbop-data:/data bopbop
+# (apt-get clean in every stage: the base made by debootstrap, unlike Docker Hub's, keeps apt's
+# caches.)
+
+FROM debian:bookworm AS npm
+# Extra root CAs, such as a TLS-intercepting proxy's (docker/ca-certificates/README.md), join the
+# system bundle that npm is given.
+COPY docker/ca-certificates/ /usr/local/share/ca-certificates/
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends nodejs npm ca-certificates \
+ && update-ca-certificates \
+ && apt-get clean && rm -rf /var/lib/apt/lists/*
+WORKDIR /opt/npm
+COPY web/package.json web/package-lock.json ./
+RUN npm ci --omit=dev --no-audit --no-fund --loglevel=error --cafile /etc/ssl/certs/ca-certificates.crt
+
 FROM debian:bookworm AS build
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      g++ cmake ninja-build pkg-config libeigen3-dev liburdfdom-dev nlohmann-json3-dev libboost-dev \
-      nodejs npm ca-certificates \
- && rm -rf /var/lib/apt/lists/*
-WORKDIR /src
-COPY CMakeLists.txt CMakePresets.json ./
-COPY engine engine
-COPY server server
-COPY bench bench
-COPY models models
-COPY web web
+      g++ cmake ninja-build ccache libeigen3-dev liburdfdom-dev nlohmann-json3-dev libboost-dev \
+ && apt-get clean && rm -rf /var/lib/apt/lists/*
+# Built in /opt/bopbop, so the binary's default --web and --models (its source folder's web/ and
+# models/) are where the runtime stage puts them. The context is only what the build needs
+# (.dockerignore), so one COPY takes it all.
+WORKDIR /opt/bopbop
+COPY . .
 # Release (-O3) without the tests and benchmarks, whose libraries the image does not need.
-RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF \
+# ccache's cache outlives the build, so a rebuild recompiles only the files that changed.
+RUN --mount=type=cache,target=/root/.cache/ccache \
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF \
+      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
  && cmake --build build --target bopbop \
  && strip build/server/bopbop
-RUN cd web && npm ci --omit=dev --no-audit --no-fund --loglevel=error
 
 FROM debian:bookworm-slim
+# liburdfdom-model3.0 brings the binary's other two libraries, console-bridge and tinyxml.
 RUN apt-get update \
- && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      liburdfdom-model3.0 libconsole-bridge1.0 libtinyxml2.6.2v5 curl \
- && rm -rf /var/lib/apt/lists/* \
- && useradd --system --uid 10001 --home-dir /data --shell /usr/sbin/nologin bopbop \
- && mkdir -p /data && chown bopbop:bopbop /data
-COPY --from=build /src/build/server/bopbop /usr/local/bin/bopbop
-COPY --from=build /src/web /opt/bopbop/web
-COPY --from=build /src/models /opt/bopbop/models
-USER bopbop
-WORKDIR /data
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends liburdfdom-model3.0 \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* \
+ && groupadd --gid 10001 bopbop \
+ && useradd --uid 10001 --gid bopbop --home-dir /data --no-create-home --shell /usr/sbin/nologin bopbop \
+ && mkdir /data && chown bopbop:bopbop /data
+# Least often changed first, so a rebuild after a code change copies only the binary.
+COPY --from=npm /opt/npm/node_modules /opt/bopbop/web/node_modules
+COPY models /opt/bopbop/models
+COPY web /opt/bopbop/web
+COPY --from=build /opt/bopbop/build/server/bopbop /usr/local/bin/bopbop
+# Numeric, so a runtime can tell it is not root without reading /etc/passwd (runAsNonRoot).
+USER 10001:10001
 EXPOSE 8080
+# The presets. A new named volume takes this folder's owner, so the server can write to it.
 VOLUME /data
+# bash's /dev/tcp rather than curl, whose libraries would add 12 MB to the image.
 HEALTHCHECK --interval=30s --timeout=3s --start-period=10s \
-  CMD curl -fsS http://127.0.0.1:8080/api/health || exit 1
-ENTRYPOINT ["/usr/local/bin/bopbop", "serve", "--web", "/opt/bopbop/web", "--models", "/opt/bopbop/models", "--data", "/data"]
-CMD ["--host", "0.0.0.0", "--port", "8080"]
+  CMD bash -c 'exec 3<>/dev/tcp/127.0.0.1/8080 && printf "GET /api/health HTTP/1.0\r\n\r\n" >&3 && head -n 1 <&3 | grep -q " 200 "'
+# Arguments to `docker run IMAGE ...` are appended, and a later flag wins over an earlier one.
+ENTRYPOINT ["/usr/local/bin/bopbop", "serve", "--host", "0.0.0.0", "--port", "8080", "--data", "/data"]
