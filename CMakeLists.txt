@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # -O3, not CMake's -O2-free default: the fixed-size Eigen passes need the inlining (2.5x here).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Eigen and Beast are slow to compile on two cores: with ccache a rebuild, or CI's fresh checkout
+# on a machine that built before (scripts/build sets ccache's base_dir), reuses earlier work.
+find_program(BOPBOP_CCACHE ccache)
+if(BOPBOP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${BOPBOP_CCACHE})
+endif()
 
 option(BOPBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BOPBOP_BENCHMARKS "Build the Google Benchmark programs" ON)
