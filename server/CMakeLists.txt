@@ -17,9 +17,12 @@ add_library(bopbop_app STATIC cli.cpp commands.cpp sweep_runner.cpp
 target_sources(bopbop_app PRIVATE figures.cpp figure_files.cpp figures_command.cpp)
 target_include_directories(bopbop_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_app PUBLIC bopbop_engine bopbop_http Threads::Threads PRIVATE Boost::headers bopbop_warnings)
-target_compile_definitions(bopbop_app PRIVATE BOPBOP_DEFAULT_MODELS="${PROJECT_SOURCE_DIR}/models"
-  BOPBOP_DEFAULT_WEB="${PROJECT_SOURCE_DIR}/web" BOPBOP_VERSION="${PROJECT_VERSION}"
+target_compile_definitions(bopbop_app PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}"
   BOOST_ASIO_SEPARATE_COMPILATION BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)
+# The source tree's folders, the flags' defaults, only where the flags are declared: the other
+# files' compile lines stay the same in every checkout, so ccache shares them between clones.
+set_source_files_properties(commands.cpp serve.cpp PROPERTIES COMPILE_DEFINITIONS
+  "BOPBOP_DEFAULT_MODELS=\"${PROJECT_SOURCE_DIR}/models\";BOPBOP_DEFAULT_WEB=\"${PROJECT_SOURCE_DIR}/web\"")
 
 add_executable(bopbop main.cpp)
 target_link_libraries(bopbop PRIVATE bopbop_app bopbop_warnings)
