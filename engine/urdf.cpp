@@ -11,12 +11,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace bopbop {
 namespace {
@@ -63,6 +65,34 @@ std::string read_text(const std::string& path) {
 // TinyXML (urdfdom's own parser) gives the line and column that urdfdom's message lacks, and the
 // joint names let a URDF that urdfdom refuses (a removed joint leaves two roots) still be told
 // which joints are missing.
+// urdfdom links parent to child by owning pointers before it checks the tree, so a joint whose
+// child is its own parent, or any loop of joints, leaves a cycle it can never free (also when it
+// then refuses the file): such a file is refused here, before urdfdom reads it.
+void check_no_loops(const std::string& path, const TiXmlElement* robot) {
+  std::map<std::string, std::vector<std::string>> children;  // parent link -> child links
+  for (const TiXmlElement* joint = robot ? robot->FirstChildElement("joint") : nullptr; joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* from = parent ? parent->Attribute("link") : nullptr;
+    const char* to = child ? child->Attribute("link") : nullptr;
+    if (from && to) children[from].emplace_back(to);  // a missing one is urdfdom's to name
+  }
+  // Depth-first from every link: reaching a link still on the path closes a loop.
+  std::map<std::string, int> state;  // 1: on the path, 2: done
+  std::function<void(const std::string&)> visit = [&](const std::string& link) {
+    state[link] = 1;
+    const auto out = children.find(link);
+    for (const std::string& next : out == children.end() ? std::vector<std::string>() : out->second) {
+      if (state[next] == 1) throw ModelError(path + ": the joints make a loop through link " + next);
+      if (state[next] == 0) visit(next);
+    }
+    state[link] = 2;
+  };
+  for (const auto& entry : children)
+    if (state[entry.first] == 0) visit(entry.first);
+}
+
 std::set<std::string> joint_names_in_xml(const std::string& path, const std::string& text) {
   TiXmlDocument document;
   document.Parse(text.c_str());
@@ -75,6 +105,7 @@ std::set<std::string> joint_names_in_xml(const std::string& path, const std::str
   }
   std::set<std::string> names;
   const TiXmlElement* robot = document.FirstChildElement("robot");
+  check_no_loops(path, robot);
   for (const TiXmlElement* joint = robot ? robot->FirstChildElement("joint") : nullptr; joint;
        joint = joint->NextSiblingElement("joint"))
     if (const char* name = joint->Attribute("name")) names.insert(name);

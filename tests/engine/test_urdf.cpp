@@ -603,6 +603,12 @@ TEST_F(urdfErrors, ReversedLimitsAreNamed) {
   EXPECT_CONTAINS(error(), "waist_pitch has its lower limit 0.9 rad above its upper limit -0.9 rad");
 }
 
+// urdfdom would keep such a tree as a cycle of owning pointers and never free it.
+TEST_F(urdfErrors, ALoopOfJointsIsRefusedBeforeUrdfdomReadsIt) {
+  replace("<parent link=\"right_thigh\"/>", "<parent link=\"right_shank\"/>", "<joint name=\"right_knee_pitch\"");
+  EXPECT_CONTAINS(error(), "the joints make a loop through link right_shank");
+}
+
 TEST_F(urdfErrors, MissingBodyLineIsNamed) {
   replace("bopbop-body:", "body:");
   EXPECT_CONTAINS(error(), "no line \"bopbop-body:");
