@@ -140,20 +140,6 @@ class UrdfdomLog final : public console_bridge::OutputHandler {
 
 std::mutex urdfdom_log_mutex;  // console_bridge's output handler is process-wide
 
-// urdfdom links its tree by shared_ptrs from each link to its children and does not refuse a
-// link that is its own child, or a loop of links; such a tree would never be freed. Clearing the
-// child lists when the model is dropped breaks every loop (the parents are weak pointers).
-urdf::ModelInterfaceSharedPtr freed_whole(urdf::ModelInterfaceSharedPtr model) {
-  urdf::ModelInterface* raw = model.get();
-  return {raw, [model](urdf::ModelInterface*) mutable {
-            for (auto& named : model->links_) {
-              named.second->child_links.clear();
-              named.second->child_joints.clear();
-            }
-            model.reset();
-          }};
-}
-
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path, const std::string& text,
                                          const std::set<std::string>& xml_joints) {
   urdf::ModelInterfaceSharedPtr urdf;
@@ -168,7 +154,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path, const std::str
     }
     messages = std::move(log.lines);
   }
-  if (urdf) return freed_whole(std::move(urdf));
+  if (urdf) return urdf;
   std::string what = path + ": not a valid URDF (urdfdom: " +
                      (messages.empty() ? std::string("no reason given") : join(messages, "; ")) +
                      ")";
