@@ -100,12 +100,17 @@ def raw_request(port, text, timeout=5):
     """Sends bytes as they are (no client-side normalisation of the path) and returns the answer."""
     with socket.create_connection(("127.0.0.1", port), timeout=timeout) as sock:
         sock.sendall(text.encode() if isinstance(text, str) else text)
-        data = b""
-        while True:
-            chunk = sock.recv(65536)
-            if not chunk:
-                return data
-            data += chunk
+        return read_to_end(sock)
+
+
+def read_to_end(sock):
+    """Everything the server sends until it closes the connection."""
+    data = b""
+    while True:
+        chunk = sock.recv(1 << 20)
+        if not chunk:
+            return data
+        data += chunk
 
 
 def status_of(answer):
@@ -113,11 +118,14 @@ def status_of(answer):
 
 
 class ServerTestCase(unittest.TestCase):
-    """A test case with one real server, started for the whole class."""
+    """A test case with one real server, started for the whole class with `server_options`
+    (Server's keyword arguments: web, data, extra flags)."""
+
+    server_options = {}
 
     @classmethod
     def setUpClass(cls):
-        cls.server = Server().start()
+        cls.server = Server(**cls.server_options).start()
 
     @classmethod
     def tearDownClass(cls):

@@ -9,7 +9,7 @@ import socket
 import subprocess
 import unittest
 
-from bopbop_server import BOPBOP, SOURCE, Server
+from bopbop_server import BOPBOP, SOURCE, Server, ServerTestCase
 
 TOKEN = "correct-horse-battery"
 ELSEWHERE = "https://lab.example:8443"
@@ -19,14 +19,8 @@ def bearer(token):
     return {"Authorization": "Bearer " + token}
 
 
-class Token(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(extra=["--token", TOKEN]).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
+class Token(ServerTestCase):
+    server_options = {"extra": ["--token", TOKEN]}
 
     def assertUnauthorized(self, method, path, body=None, headers=None):
         status, answer_headers, data = self.server.request(method, path, body, headers)
@@ -99,15 +93,7 @@ def upgrade(server, origin=None, host=None):
         return int(sock.recv(4096).split(b" ", 2)[1])
 
 
-class SameOriginByDefault(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
-
+class SameOriginByDefault(ServerTestCase):
     def test_the_websocket_takes_its_own_page_and_non_browsers_only(self):
         own = "http://127.0.0.1:%d" % self.server.port
         self.assertEqual(upgrade(self.server, own), 101)
@@ -123,14 +109,8 @@ class SameOriginByDefault(unittest.TestCase):
             self.assertNotIn("access-control-allow-origin", headers)
 
 
-class AllowList(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(extra=["--allow-origins", ELSEWHERE + ", http://other.example"]).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
+class AllowList(ServerTestCase):
+    server_options = {"extra": ["--allow-origins", ELSEWHERE + ", http://other.example"]}
 
     def test_listed_origins_may_watch_and_get_cors(self):
         self.assertEqual(upgrade(self.server, ELSEWHERE), 101)
@@ -156,14 +136,8 @@ class AllowList(unittest.TestCase):
         self.assertIn("--allow-origins", result.stderr)
 
 
-class SecurityHeaders(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(web=os.path.join(SOURCE, "web")).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
+class SecurityHeaders(ServerTestCase):
+    server_options = {"web": os.path.join(SOURCE, "web")}
 
     def test_the_page_gets_its_own_policy_as_a_header_and_may_not_be_framed(self):
         status, headers, html = self.server.request("GET", "/")

@@ -7,7 +7,7 @@ import socket
 import time
 import unittest
 
-from bopbop_server import Server, raw_request, status_of
+from bopbop_server import Server, ServerTestCase, read_to_end, raw_request, status_of
 
 IDLE = 2  # --idle-timeout of the servers here, in seconds
 
@@ -34,14 +34,8 @@ def closed_after(sock, limit):
     return None
 
 
-class Sizes(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(extra=["--max-connections", "3"]).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
+class Sizes(ServerTestCase):
+    server_options = {"extra": ["--max-connections", "3"]}
 
     def test_header_over_8_kib_is_431(self):
         answer = raw_request(self.server.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nX-Big: %s\r\n\r\n" % ("a" * 9000))
@@ -76,16 +70,10 @@ class Sizes(unittest.TestCase):
         still_served(self, self.server)
 
 
-class SlowClients(unittest.TestCase):
+class SlowClients(ServerTestCase):
     """Idle and slow clients are cut at --idle-timeout: a slowloris cannot hold connections."""
 
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server(extra=["--idle-timeout", str(IDLE)]).start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
+    server_options = {"extra": ["--idle-timeout", str(IDLE)]}
 
     def test_a_silent_connection_is_closed(self):
         with socket.create_connection(("127.0.0.1", self.server.port)) as sock:
@@ -142,16 +130,8 @@ class SlowClients(unittest.TestCase):
             self.assertIsNotNone(closed_after(sock, 4 * IDLE))
 
 
-class Work(unittest.TestCase):
+class Work(ServerTestCase):
     """Solves and sweeps are bounded: past the bound a 429 with Retry-After, and nothing queued."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
 
     def test_solves_past_the_bound_get_429_with_retry_after(self):
         """40 solves sent at once on 40 connections: 8 run or wait, the others are refused at once."""
@@ -164,14 +144,8 @@ class Work(unittest.TestCase):
         self.assertLess(still_served(self, self.server), 1.0)
         answers = []
         for sock in socks:
-            data = b""
-            while True:
-                chunk = sock.recv(1 << 20)
-                if not chunk:
-                    break
-                data += chunk
+            answers.append(read_to_end(sock))
             sock.close()
-            answers.append(data)
         statuses = [status_of(a) for a in answers]
         refused = [a for a in answers if status_of(a) == 429]
         self.assertEqual(set(statuses), {200, 429}, statuses)
@@ -202,15 +176,7 @@ class Work(unittest.TestCase):
         self.assertIn("200", body["error"]["message"])
 
 
-class WebSocketMessages(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
-
+class WebSocketMessages(ServerTestCase):
     def test_a_message_over_4_kib_closes_that_client_only(self):
         watcher, abuser = self.server.websocket(), self.server.websocket()
         try:

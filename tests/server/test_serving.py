@@ -9,7 +9,7 @@ import tempfile
 import time
 import unittest
 
-from bopbop_server import BOPBOP, Server, raw_request, status_of
+from bopbop_server import BOPBOP, Server, ServerTestCase, raw_request, status_of
 
 
 class StaticFiles(unittest.TestCase):
@@ -55,15 +55,7 @@ class StaticFiles(unittest.TestCase):
             self.assertNotIn(b"root:", answer, path)
 
 
-class AccessLog(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.server = Server().start()
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.server.stop()
-
+class AccessLog(ServerTestCase):
     def test_one_access_log_line_per_request(self):
         self.server.request("GET", "/api/health?probe=log")
         self.server.request("GET", "/api/nothing-here")
