@@ -1,6 +1,6 @@
 #pragma once
 // What the fuzz targets share: a property that must hold, and the shipped robot.
-#include "solver.hpp"
+#include "reference_robot.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,10 +15,7 @@ inline void require(bool holds, const char* property) {
   std::abort();
 }
 
-// models/bopbop.urdf and the human gait data, loaded once.
-inline const Robot& robot() {
-  static const Robot shipped = load_robot(BOPBOP_MODELS_DIR);
-  return shipped;
-}
+// models/bopbop.urdf and the human gait data, loaded once (the engine tests' loader).
+using test_support::robot;
 
 }  // namespace bopbop::fuzz
