@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE bopbop_app benchmark::benchmark bopbop_warnings)
+target_link_libraries(bench_engine PRIVATE bopbop_study benchmark::benchmark bopbop_warnings)
 target_compile_definitions(bench_engine PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_include_directories(bench_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 

@@ -1,10 +1,10 @@
 // Engine benchmarks (issue targets in docs/performance.md):
 //   build/release/bench/bench_engine --benchmark_min_time=0.5
-#include "dynamics.hpp"
-#include "newton_euler.hpp"
+#include "engine/dynamics.hpp"
+#include "engine/newton_euler.hpp"
 #include "reference_robot.hpp"
-#include "solver.hpp"
-#include "sweep_runner.hpp"
+#include "engine/offline_stage.hpp"
+#include "study/sweep_runner.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -74,10 +74,11 @@ void BM_WarmSolveNeighbour(benchmark::State& state) {
 BENCHMARK(BM_WarmSolveNeighbour)->Unit(benchmark::kMillisecond);
 
 void BM_Sweep100Gaits(benchmark::State& state) {
-  const auto grid = sweep_grid(GaitParameters{}, "step_length", range_values("step_length", 0.10, 0.298, 0.002, 200));
-  SweepOptions options;
+  const auto grid =
+      study::sweep_grid(GaitParameters{}, "step_length", study::range_values("step_length", 0.10, 0.298, 0.002, 200));
+  study::SweepOptions options;
   options.threads = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(run_sweep(robot(), grid, options));
+  for (auto _ : state) benchmark::DoNotOptimize(study::run_sweep(robot(), grid, options));
   state.SetLabel(std::to_string(grid.size()) + " step lengths");
 }
 BENCHMARK(BM_Sweep100Gaits)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

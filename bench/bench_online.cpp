@@ -1,8 +1,8 @@
 // Online simulation and Director benchmarks (targets and numbers in docs/performance.md,
 // "Online simulation and Director"):
 //   build/online/bench/bench_online --benchmark_min_time=1 --benchmark_repetitions=3
-#include "director.hpp"
-#include "online.hpp"
+#include "engine/director.hpp"
+#include "engine/motion_coordinator.hpp"
 #include "reference_robot.hpp"
 
 #include <benchmark/benchmark.h>

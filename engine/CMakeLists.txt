@@ -1,5 +1,6 @@
 # The engine: the maths and the files it is handed. No network, no threads of its own.
 add_library(bopbop_engine STATIC
+  errors.cpp
   model.cpp
   leg_motion.cpp
   urdf.cpp
@@ -10,14 +11,15 @@ add_library(bopbop_engine STATIC
   zmp.cpp
   semi_inverse.cpp
   periodic_gait.cpp
-  solver.cpp
+  offline_stage.cpp
   solution_io.cpp
   forward_dynamics.cpp
-  online.cpp
+  nominal.cpp
+  motion_coordinator.cpp
   world.cpp
   director.cpp
 )
-target_include_directories(bopbop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bopbop_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bopbop_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE urdfdom::urdfdom_model bopbop_warnings)

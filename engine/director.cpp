@@ -1,6 +1,6 @@
 #include "director.hpp"
 
-#include "online.hpp"
+#include "motion_coordinator.hpp"
 #include "world.hpp"
 
 #include <time.h>
@@ -30,20 +30,12 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void check_rate(const char* field, double rate, Range range) {
-  if (range.contains(rate)) return;
-  std::ostringstream out;
-  out << "the " << field << " rate must be between " << range.min << " and " << range.max << " Hz, got " << rate;
-  throw ParameterError(field, out.str());
-}
-
 void check_command(const Command& c) {
   std::ostringstream out;
   switch (c.kind) {
     case Command::speed:
-      if (c.speed_factor >= 0.1 && c.speed_factor <= 4.0) return;
-      out << "the speed factor must be between 0.1 and 4, got " << c.speed_factor;
-      throw ParameterError("speed", out.str());
+      check_range("speed", c.speed_factor, kSpeedFactor, "");
+      return;
     case Command::push: {
       const double f = std::hypot(c.force[0], c.force[1], c.force[2]);
       if (!(f <= kMaxPushForce)) {
@@ -107,22 +99,16 @@ struct Director::Impl {
       : robot(r), rates(rates_in), motion(r.model, ground, std::move(gait), motion_settings(rates_in)) {
     frame.links.resize(robot.model.links.size());
     poses.resize(robot.model.links.size());
-    pen_link = pen_index(robot.model);
     publish();
   }
 
   static OnlineSettings motion_settings(const DirectorRates& rates) {
-    check_rate("display", rates.display, kDisplayRate);
-    check_rate("motion", rates.motion, OnlineSettings::kRate);
-    check_rate("world", rates.world, kWorldRate);
+    check_range("display", rates.display, DirectorRates::kDisplay, "Hz");
+    check_range("motion", rates.motion, DirectorRates::kMotion, "Hz");
+    check_range("world", rates.world, DirectorRates::kWorld, "Hz");
     OnlineSettings s;
     s.rate = rates.motion;
     return s;
-  }
-  static int pen_index(const Model& model) {
-    for (std::size_t l = 0; l < model.links.size(); ++l)
-      if (model.links[l].name == "pen") return static_cast<int>(l);
-    return -1;
   }
 
   void take_mail();
@@ -132,14 +118,11 @@ struct Director::Impl {
   void draw();
   void publish();
 
-  static constexpr Range kDisplayRate{1.0, 1000.0}, kWorldRate{1.0, 10000.0};
-
   const Robot& robot;
   const DirectorRates rates;
   const FlatGround ground;
   MotionCoordinator motion;
   Mailbox mailbox;
-  int pen_link = -1;
 
   // The three watches, as cycle counts since the start or the last reset: watch = cycles / rate.
   long drawer_watch = 0, motion_watch = 0, world_watch = 0;
@@ -243,8 +226,7 @@ void Director::Impl::draw() {
   for (std::size_t l = 0; l < poses.size(); ++l) f.links[l] = link_pose_of(poses[l]);
   f.zmp = array_of(motion.zmp_world());
   f.com = array_of(motion.com_world());
-  f.pen = pen_link >= 0 ? array_of(poses[pen_link].translation())
-                        : array_of(poses[robot.model.pen_link] * robot.model.pen.translation());
+  f.pen = array_of(poses[robot.model.pen_link] * robot.model.pen.translation());
   f.tipping = motion.fallen();
   f.speed = speed;
   f.paused = paused;
@@ -281,21 +263,21 @@ void Director::post(Command command) {
 }
 
 const Frame& Director::tick() {
-  Impl& s = *impl_;
+  Impl& loop = *impl_;
   const double cpu0 = thread_cpu_seconds(), wall0 = wall_seconds();
-  s.take_mail();
-  const std::array<double, 2> modules = s.run_modules();
-  s.draw();
-  ++s.producer.ticks;
-  ++s.producer.drawer.cycles;
+  loop.take_mail();
+  const std::array<double, 2> modules = loop.run_modules();
+  loop.draw();
+  ++loop.producer.ticks;
+  ++loop.producer.drawer.cycles;
   // The tick's CPU time, shared by steady-clock time: the Drawer's share is the mailbox and the frame.
   const double cpu = thread_cpu_seconds() - cpu0, wall = wall_seconds() - wall0;
   const double motion = wall > 0.0 ? cpu * modules[0] / wall : 0.0, world = wall > 0.0 ? cpu * modules[1] / wall : 0.0;
-  s.producer.motion.cpu_seconds += motion;
-  s.producer.world.cpu_seconds += world;
-  s.producer.drawer.cpu_seconds += std::max(0.0, cpu - motion - world);
-  s.publish();
-  return s.frame;
+  loop.producer.motion.cpu_seconds += motion;
+  loop.producer.world.cpu_seconds += world;
+  loop.producer.drawer.cpu_seconds += std::max(0.0, cpu - motion - world);
+  loop.publish();
+  return loop.frame;
 }
 
 void Director::run(const std::atomic<bool>& stop, const std::function<void(const Frame&)>& on_frame) {

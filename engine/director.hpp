@@ -6,7 +6,8 @@
 // No networking here and no threads of its own: the server runs run() on a thread of its choice,
 // or a test calls tick() directly.
 #include "solution.hpp"
-#include "solver.hpp"
+#include "motion_coordinator.hpp"
+#include "offline_stage.hpp"
 
 #include <array>
 #include <atomic>
@@ -22,7 +23,11 @@ struct DirectorRates {
   double display = 60.0;   // Hz, frames (the Drawer)
   double motion = 1000.0;  // Hz, forward-dynamics steps (the Motion Coordinator)
   double world = 100.0;    // Hz, BopBop World's cycle
+  static constexpr Range kDisplay{1.0, 1000.0}, kMotion = OnlineSettings::kRate, kWorld{1.0, 10000.0};  // Hz
 };
+
+/// The speed factors the Director paces its loop with (simulated time over wall time).
+constexpr Range kSpeedFactor{0.1, 4.0};
 
 // A link's world pose in a frame: position (m) and orientation as a unit quaternion (w, x, y, z).
 struct LinkPose {
@@ -86,11 +91,7 @@ struct SimStatus {
   std::shared_ptr<const Solution> next;    // waiting for the next step boundary, if any
 };
 
-// post() when the mailbox already holds kMailboxCapacity commands (a server maps it to 503).
-class MailboxFull : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// Commands the mailbox holds at most: post() throws MailboxFull beyond.
 constexpr std::size_t kMailboxCapacity = 1024;
 
 class Director {

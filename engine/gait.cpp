@@ -8,19 +8,6 @@ namespace bopbop {
 
 namespace {
 
-std::string range_text(const Range& r, const char* unit) {
-  std::ostringstream out;
-  out << "between " << r.min << " and " << r.max << " " << unit;
-  return out.str();
-}
-
-void check_range(const char* field, double value, const Range& r, const char* unit) {
-  if (std::isfinite(value) && r.contains(value)) return;
-  std::ostringstream out;
-  out << field << " must be " << range_text(r, unit) << ", got " << value;
-  throw ParameterError(field, out.str());
-}
-
 // The solver integrates between the breakpoints until_i T: a segment a few ulps long may vanish
 // once multiplied by T (or the first end at 0), which the integrator refuses.
 void check_breakpoints(const GaitParameters& gait) {

@@ -1,24 +1,13 @@
 #pragma once
 // Gait parameters (api.md "Gait parameters"): step period, step length and the ZMP schedule,
 // with the ranges the engine accepts. One shape everywhere: CLI, REST, presets.
+#include "errors.hpp"
 #include "model.hpp"
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace bopbop {
-
-// A refused parameter: names the field (as in the JSON) and says the accepted range.
-class ParameterError : public std::invalid_argument {
- public:
-  ParameterError(std::string field, const std::string& message)
-      : std::invalid_argument(message), field_(std::move(field)) {}
-  const std::string& field() const { return field_; }
-
- private:
-  std::string field_;
-};
 
 // Until phase `until`, the ZMP sits at (x, y) in the support-foot frame (m). y is positive
 // towards the inside (the swing foot's side): mirrored to the support frame for the left foot.
@@ -26,11 +15,6 @@ struct ZmpSegment {
   double until = 1.0, x = 0.0, y = 0.0;
 };
 using ZmpSchedule = std::vector<ZmpSegment>;
-
-struct Range {
-  double min, max;
-  bool contains(double v) const { return v >= min && v <= max; }
-};
 
 struct GaitParameters {
   double step_period = 0.75;   // s (paper's reference gait)

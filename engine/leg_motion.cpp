@@ -79,7 +79,7 @@ std::string number(double v) {
 // ---- Reading the human gait file ------------------------------------------------------------------
 
 [[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  throw ModelError(path + ":" + std::to_string(line) + ": " + what);
 }
 
 std::vector<std::string> split_fields(const std::string& line) {
@@ -132,7 +132,7 @@ constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
 
 HumanGait load_human_gait(const std::string& csv_path) {
   std::ifstream in(csv_path);
-  if (!in) throw std::runtime_error(csv_path + ": cannot open the human gait file");
+  if (!in) throw ModelError(csv_path + ": cannot open the human gait file");
   HumanGait gait;
   gait.source = csv_path;
   double ipsilateral = -1.0, contralateral = -1.0;
@@ -169,11 +169,11 @@ HumanGait load_human_gait(const std::string& csv_path) {
     gait.shank_pitch.push_back(-kRadPerDeg * field_number(fields, shank, header, csv_path, line_number));
     last_line = line_number;
   }
-  if (header.empty()) throw std::runtime_error(csv_path + ": no header row");
+  if (header.empty()) throw ModelError(csv_path + ": no header row");
   if (gait.phase.size() < 2 || gait.phase.front() != 0.0 || gait.phase.back() != 1.0)
     fail_at(csv_path, last_line, "the rows must run from pct_gait_cycle 0 to 100");
   if (events_line == 0)
-    throw std::runtime_error(csv_path + ": no comment line stating the gait events "
+    throw ModelError(csv_path + ": no comment line stating the gait events "
                              "('# ipsilateral toe-off at X %; contralateral toe-off at Y %')");
   gait.ipsilateral_toe_off = ipsilateral / 100.0;
   gait.contralateral_toe_off = contralateral / 100.0;
@@ -324,7 +324,7 @@ UnitShapes fit_unit_shapes(const HumanPaths& h, const std::string& source) {
   const auto [low, high] = std::minmax_element(drift_free.begin(), drift_free.end());
   shapes.human_rise = *high - *low;
   if (!(shapes.human_advance > 0.0 && swing_travel > 0.0 && shapes.human_rise > 0.0))
-    throw std::invalid_argument("LegMotion: the gait in " + source +
+    throw ModelError("LegMotion: the gait in " + source +
                                 " does not move the hip and swing ankle forward and the hip up and down");
 
   shapes.pelvis_advance = fit_with_conditions(h.u, affine(h.hip_x, h.hip_x[0], 1.0 / shapes.human_advance), chaining(0.0, 1.0));
@@ -339,7 +339,7 @@ UnitShapes fit_unit_shapes(const HumanPaths& h, const std::string& source) {
   }
   // Near the ends the lift is ~ s^3 lift'''(0) / 6 and ~ -(1 - s)^3 lift'''(1) / 6.
   if (!(lowest > 0.0 && derivative_row(3, 0.0).dot(lift) > 0.0 && derivative_row(3, 1.0).dot(lift) < 0.0))
-    throw std::invalid_argument("LegMotion: the gait in " + source + " gives a swing sole path that touches the ground");
+    throw ModelError("LegMotion: the gait in " + source + " gives a swing sole path that touches the ground");
   shapes.swing_lift = lift / peak;
   return shapes;
 }
@@ -383,7 +383,7 @@ double hip_height_offset(const PhasePolynomial& hip_x, const PhasePolynomial& ri
     const double support_dx = x - ankle.x;
     const double swing_dx = x - horner(sole_x, s)[0] - ankle.x;
     if (std::max(std::abs(support_dx), std::abs(swing_dx)) >= reach)
-      throw std::invalid_argument("LegMotion: step_length = " + number(step_length) +
+      throw ParameterError("step_length", "step_length = " + number(step_length) +
                                   " m: the legs cannot reach the feet with this LegGeometry");
     h = std::min(h, ankle.z - r + std::sqrt(reach * reach - support_dx * support_dx));
     h = std::min(h, horner(sole_z, s)[0] + ankle.z - r + std::sqrt(reach * reach - swing_dx * swing_dx));
@@ -445,18 +445,12 @@ PathPoint minus(const PathPoint& p, const PathPoint& q) {
 
 // ---- Argument checks --------------------------------------------------------------------------------------
 
-void check_range(const char* name, double value, const char* unit, double low, double high) {
-  if (!(value >= low && value <= high))
-    throw std::invalid_argument(std::string("LegMotion: ") + name + " = " + number(value) + " " + unit +
-                                " is outside the supported range [" + number(low) + ", " + number(high) + "] " + unit);
-}
-
 void check_geometry(const LegGeometry& g) {
   if (!(g.thigh > 0.0 && g.shank > 0.0 && std::isfinite(g.thigh) && std::isfinite(g.shank)))
-    throw std::invalid_argument("LegMotion: LegGeometry.thigh and .shank must be positive lengths (got " +
+    throw ModelError("LegMotion: LegGeometry.thigh and .shank must be positive lengths (got " +
                                 number(g.thigh) + ", " + number(g.shank) + " m)");
   if (!g.ankle_from_sole.allFinite() || !g.hip_from_pelvis.allFinite())
-    throw std::invalid_argument("LegMotion: LegGeometry.ankle_from_sole and .hip_from_pelvis must be finite");
+    throw ModelError("LegMotion: LegGeometry.ankle_from_sole and .hip_from_pelvis must be finite");
 }
 
 void check_gait(const HumanGait& gait) {
@@ -465,11 +459,11 @@ void check_gait(const HumanGait& gait) {
                                              [](double a, double b) { return !(b > a); }) == gait.phase.end();
   if (n < 2 || gait.thigh_pitch.size() != n || gait.shank_pitch.size() != n || !increasing ||
       gait.phase.front() != 0.0 || gait.phase.back() != 1.0)
-    throw std::invalid_argument("LegMotion: HumanGait from '" + gait.source +
+    throw ModelError("LegMotion: HumanGait from '" + gait.source +
                                 "' needs equally long phase, thigh_pitch and shank_pitch, phase rising from 0 to 1");
   if (!(gait.contralateral_toe_off > 0.0 && gait.contralateral_toe_off + 1.0 - gait.ipsilateral_toe_off < gait.ipsilateral_toe_off &&
         gait.ipsilateral_toe_off < 1.0))
-    throw std::invalid_argument("LegMotion: HumanGait from '" + gait.source + "' has toe-off events out of order");
+    throw ModelError("LegMotion: HumanGait from '" + gait.source + "' has toe-off events out of order");
 }
 
 const char* const kJointNames[6] = {"support ankle", "support knee", "support hip", "swing hip", "swing knee", "swing ankle"};
@@ -486,7 +480,7 @@ void check_joint_limits(const LegMotion& motion) {
     motion.at(s * motion.step_period(), joints);
     for (int j = 0; j < 6; ++j)
       if (!(joints.q[j] >= low[j] && joints.q[j] <= high[j]))
-        throw std::invalid_argument("LegMotion: step_length = " + number(motion.step_length()) + " m takes the " +
+        throw ParameterError("step_length", "step_length = " + number(motion.step_length()) + " m takes the " +
                                     kJointNames[j] + " to " + number(joints.q[j]) + " rad at s = " + number(s) +
                                     ", outside [" + number(low[j]) + ", " + number(high[j]) + "] rad for this LegGeometry");
   }
@@ -502,8 +496,8 @@ LegMotion::LegMotion(const LegGeometry& geometry, const HumanGait& gait, double 
       shank_(geometry.shank), ankle_x_(geometry.ankle_from_sole.x()), ankle_z_(geometry.ankle_from_sole.z()),
       pelvis_to_hip_x_(geometry.hip_from_pelvis.x()), pelvis_to_hip_z_(geometry.hip_from_pelvis.z()) {
   check_geometry(geometry);
-  check_range("step_length", step_length, "m", min_step_length(geometry), max_step_length(geometry));
-  check_range("step_period", step_period, "s", kMinPeriod, kMaxPeriod);
+  check_range("step_length", step_length, {min_step_length(geometry), max_step_length(geometry)}, "m");
+  check_range("step_period", step_period, {kMinPeriod, kMaxPeriod}, "s");
   check_gait(gait);
 
   const UnitShapes unit = fit_unit_shapes(human_paths(gait, thigh_, shank_), gait.source);

@@ -17,6 +17,7 @@
 // in (x, z). Hence positive hip pitch swings the thigh back (extension), positive knee pitch is flexion,
 // and positive ankle pitch takes the toes (+x of the foot, R_y(a) (1, 0, 0) = (cos a, 0, -sin a)) down
 // (plantarflexion).
+#include "errors.hpp"
 #include "model.hpp"
 
 #include <Eigen/Core>

@@ -20,6 +20,9 @@ using Pose = Eigen::Isometry3d;
 
 constexpr double kGravity = 9.81;  // m/s^2, along -z
 
+/// The name of the paper's pen link: massless, on a fixed joint at the top of the trunk.
+constexpr const char* kPenLink = "pen";
+
 enum class Side { right = 0, left = 1 };
 inline Side other(Side s) { return s == Side::right ? Side::left : Side::right; }
 inline const char* side_name(Side s) { return s == Side::right ? "right" : "left"; }

@@ -26,7 +26,6 @@ namespace {
 using Problems = std::vector<std::string>;
 using LinkIndex = std::map<std::string, int>;
 
-constexpr const char* kPenLink = "pen";
 constexpr const char* kBodyTag = "bopbop-body:";  // the generator's line stating H and M
 constexpr double kMirrorTolerance = 1e-9;         // m: the legs and soles are mirror images
 

@@ -1,19 +1,12 @@
 #pragma once
 // Model from a URDF file (urdfdom): BopBop's links and joints as the file gives them, checked
 // against what BopBop needs, and the support-rooted trees for either foot built from them.
+#include "errors.hpp"
 #include "model.hpp"
 
-#include <stdexcept>
 #include <string>
 
 namespace bopbop {
-
-// A URDF that cannot be read, is not a URDF, or is not BopBop: the message starts with the
-// path and names every missing or bad item.
-class ModelError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // The URDF must hold the 8 joints of kActuatedNames (revolute, in BopBop's topology: pelvis
 // root, waist pitch then roll to the trunk, hip-knee-ankle on each side), a massless link

@@ -1,28 +1,47 @@
-# The bopbop executable: subcommand dispatch over a library the tests and benchmarks link too.
-# `bopbop serve` is Boost.Beast (header-only in Boost 1.74); Beast is included only by the
-# listener and session files, and Asio and Beast themselves are compiled once, in asio_src.cpp.
+# The server side, one library per role, each depending only on those below it (the rule that
+# tests/layout/check_includes.py checks, docs/architecture.md):
+#   cli -> api -> (http, study) -> engine
 find_package(Boost 1.74 REQUIRED)
-# Requests and responses as plain strings, and the static files: no Beast, so that the fuzz
-# targets (tests/fuzz) link them without it.
-add_library(bopbop_http STATIC api_message.cpp static_files.cpp)
-target_include_directories(bopbop_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bopbop_http PUBLIC bopbop_engine PRIVATE bopbop_warnings)
 
-add_library(bopbop_app STATIC cli.cpp commands.cpp sweep_runner.cpp
-  serve.cpp listener.cpp http_session.cpp websocket_session.cpp asio_src.cpp
-  broadcast.cpp live_simulation.cpp frame_json.cpp routes.cpp cached_body.cpp openapi.cpp
-  model_json.cpp presets.cpp sweep_jobs.cpp access_log.cpp access_control.cpp
-  walk.cpp)
-# `bopbop figures`: the paper's Figures 4 to 7.
-target_sources(bopbop_app PRIVATE figures.cpp figure_files.cpp figures_command.cpp)
-target_include_directories(bopbop_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bopbop_app PUBLIC bopbop_engine bopbop_http Threads::Threads PRIVATE Boost::headers bopbop_warnings)
-target_compile_definitions(bopbop_app PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}"
-  BOOST_ASIO_SEPARATE_COMPILATION BOOST_BEAST_SEPARATE_COMPILATION BOOST_ASIO_NO_DEPRECATED)
+# The transport: sockets, HTTP and WebSocket sessions, the broadcast, static files, the access
+# policy. Knows nothing of gaits. Asio and Beast are compiled once, in asio_src.cpp, and included
+# only by the listener and the session files.
+add_library(bopbop_http STATIC
+  http/message.cpp http/static_files.cpp http/access_control.cpp http/access_log.cpp http/cached_body.cpp
+  http/site.cpp http/broadcast.cpp http/listener.cpp http/http_session.cpp http/websocket_session.cpp
+  http/asio_src.cpp)
+target_include_directories(bopbop_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bopbop_http PUBLIC nlohmann_json::nlohmann_json Boost::headers Threads::Threads
+  PRIVATE bopbop_warnings)
+target_compile_definitions(bopbop_http PUBLIC BOOST_ASIO_SEPARATE_COMPILATION BOOST_BEAST_SEPARATE_COMPILATION
+  BOOST_ASIO_NO_DEPRECATED)
+
+# The paper's studies: sweeps on several threads, and Figures 4 to 7.
+add_library(bopbop_study STATIC study/sweep_runner.cpp study/figures.cpp study/figure_files.cpp)
+target_include_directories(bopbop_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bopbop_study PUBLIC bopbop_engine Threads::Threads PRIVATE bopbop_warnings)
+
+# The REST contract and the live walk it hosts: the route table, one file per resource, the
+# frames and messages of the stream, presets and sweep jobs.
+add_library(bopbop_api STATIC
+  api/router.cpp api/request_fields.cpp api/error_answers.cpp api/workers.cpp api/openapi.cpp
+  api/gait_resource.cpp api/sim_resource.cpp api/solve_resource.cpp api/sweeps_resource.cpp
+  api/presets_resource.cpp api/figures_resource.cpp api/stats_resource.cpp api/model_resource.cpp
+  api/frame_json.cpp api/live_simulation.cpp api/preset_store.cpp api/sweep_jobs.cpp)
+target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study PRIVATE bopbop_warnings)
+target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}")
+
+# The command line: `bopbop` and its subcommands.
+add_library(bopbop_cli STATIC
+  cli/arguments.cpp cli/subcommands.cpp cli/solve_command.cpp cli/sweep_command.cpp cli/walk_command.cpp
+  cli/figures_command.cpp cli/serve_command.cpp)
+target_include_directories(bopbop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bopbop_cli PUBLIC bopbop_api PRIVATE bopbop_warnings)
 # The source tree's folders, the flags' defaults, only where the flags are declared: the other
 # files' compile lines stay the same in every checkout, so ccache shares them between clones.
-set_source_files_properties(commands.cpp serve.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(cli/subcommands.cpp cli/serve_command.cpp PROPERTIES COMPILE_DEFINITIONS
   "BOPBOP_DEFAULT_MODELS=\"${PROJECT_SOURCE_DIR}/models\";BOPBOP_DEFAULT_WEB=\"${PROJECT_SOURCE_DIR}/web\"")
 
-add_executable(bopbop main.cpp)
-target_link_libraries(bopbop PRIVATE bopbop_app bopbop_warnings)
+add_executable(bopbop cli/main.cpp)
+target_link_libraries(bopbop PRIVATE bopbop_cli bopbop_warnings)

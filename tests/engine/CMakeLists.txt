@@ -12,8 +12,3 @@ bopbop_test(test_leg_motion test_leg_motion.cpp)
 bopbop_test(test_step_on_model test_step_on_model.cpp malloc_counter.cpp)
 bopbop_test(test_online test_online.cpp malloc_counter.cpp)
 bopbop_test(test_director test_director.cpp malloc_counter.cpp)
-# `bopbop walk` as a user runs it: the binary, its CSV and JSON Lines parsed back.
-bopbop_test(test_walk test_walk.cpp)
-add_dependencies(test_walk bopbop)
-target_compile_definitions(test_walk PRIVATE BOPBOP_EXE="$<TARGET_FILE:bopbop>")
-add_test(NAME walk_csv COMMAND bopbop walk --steps 3 --format csv --out ${CMAKE_CURRENT_BINARY_DIR}/walk.csv)

@@ -1,6 +1,6 @@
 // The Cash-Karp 4(5) integrator (engine/cash_karp.hpp): its order with fixed steps, the adaptive
 // accuracy, samples exactly on the grid, restarts at breakpoints, and how it fails.
-#include "cash_karp.hpp"
+#include "engine/cash_karp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The Director (engine/director.hpp): watches and rates, the mailbox and its urgent commands,
 // frames, determinism, pacing and the Producer's figures.
-#include "director.hpp"
+#include "engine/director.hpp"
 #include "malloc_counter.hpp"
-#include "online.hpp"
+#include "engine/motion_coordinator.hpp"
 #include "reference_robot.hpp"
 
 #include <gtest/gtest.h>

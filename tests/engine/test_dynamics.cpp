@@ -1,10 +1,10 @@
 // The paper's H and h (equations 2 to 7) against an independent recursive Newton-Euler pass,
 // and the ZMP equations (9, 10) against the ZMP of the floor's wrench.
-#include "dynamics.hpp"
-#include "newton_euler.hpp"
+#include "engine/dynamics.hpp"
+#include "engine/newton_euler.hpp"
 #include "reference_robot.hpp"
-#include "urdf.hpp"
-#include "zmp.hpp"
+#include "engine/urdf.hpp"
+#include "engine/zmp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Prescribed leg kinematics: every constraint of physics.md "Prescribed leg kinematics", proved with a
 // forward kinematics written here from the URDF convention (Eigen's rotation about +y), not with the
 // inverse kinematics under test.
-#include "leg_motion.hpp"
+#include "engine/leg_motion.hpp"
 
 #include <gtest/gtest.h>
 
@@ -365,7 +365,7 @@ void expect_invalid(double length, double period, const std::string& field) {
     ADD_FAILURE() << "accepted L=" << length << " T=" << period;
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("range"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be between"), std::string::npos) << e.what();
   }
 }
 

@@ -2,11 +2,11 @@
 // independent Newton-Euler pass and against energy conservation, the open loop against the solved
 // step and the physics of its divergence, the tracking feedback over many steps, pushes, step
 // boundaries and gait changes.
-#include "dynamics.hpp"
+#include "engine/dynamics.hpp"
 #include "malloc_counter.hpp"
-#include "online.hpp"
+#include "engine/motion_coordinator.hpp"
 #include "reference_robot.hpp"
-#include "solver.hpp"
+#include "engine/offline_stage.hpp"
 
 #include <gtest/gtest.h>
 

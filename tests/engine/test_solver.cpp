@@ -1,10 +1,10 @@
 // The solved periodic gait, checked against physics that the solver does not use: the ZMP from
 // the Newton-Euler floor wrench and from the rates of total momentum, the work-energy balance,
 // the periodicity condition, and the documented errors.
-#include "kinematics.hpp"
-#include "newton_euler.hpp"
+#include "engine/kinematics.hpp"
+#include "engine/newton_euler.hpp"
 #include "reference_robot.hpp"
-#include "solver.hpp"
+#include "engine/offline_stage.hpp"
 
 #include <gtest/gtest.h>
 

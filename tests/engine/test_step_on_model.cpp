@@ -1,11 +1,11 @@
 // The prescribed step on the real body: the leg motion's angles put through the URDF model's
 // support trees (3-D forward kinematics, not the planar one the leg motion was built with), and
 // the trunk's flow making no heap allocation.
-#include "kinematics.hpp"
+#include "engine/kinematics.hpp"
 #include "malloc_counter.hpp"
-#include "periodic_gait.hpp"
+#include "engine/periodic_gait.hpp"
 #include "reference_robot.hpp"
-#include "solver.hpp"
+#include "engine/offline_stage.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // load_model on models/bopbop.urdf: the body is Winter's table scaled to the stated height and
 // mass, the legs are mirror images, and the support-rooted trees move every link exactly as the
 // pelvis-rooted URDF chain does. Bad URDFs are refused with a message naming what is wrong.
-#include "urdf.hpp"
+#include "engine/urdf.hpp"
 
 #include <gtest/gtest.h>
 

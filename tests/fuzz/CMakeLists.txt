@@ -11,7 +11,7 @@ foreach(name ${fuzz_targets})
     add_test(NAME fuzz_${name} COMMAND fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
                                        ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   endif()
-  target_link_libraries(fuzz_${name} PRIVATE bopbop_http bopbop_warnings)
+  target_link_libraries(fuzz_${name} PRIVATE bopbop_api bopbop_warnings)
   target_compile_definitions(fuzz_${name} PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endforeach()

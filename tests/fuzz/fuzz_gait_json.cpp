@@ -1,11 +1,12 @@
-// PUT /api/gait as routes.cpp answers it, up to the solve: the body parsed (json_body), laid over
-// the live gait (gait_from_json), validated; whatever is thrown becomes the answer
-// (response_for_exception). A body sent as JSON may only be refused with a 400 whose body is an
+// PUT /api/gait as gait_resource.cpp answers it, up to the solve: the body parsed (json_body),
+// laid over the live gait (gait_from_json), validated; whatever is thrown becomes the answer
+// (answer_for). A body sent as JSON may only be refused with a 400 whose body is an
 // api.md error object, never a 500 or an exception out of the answer itself; a gait accepted
 // must come back unchanged through its JSON text (GET /api/gait).
-#include "api_message.hpp"
 #include "fuzz_check.hpp"
-#include "solution_io.hpp"
+
+#include "api/error_answers.hpp"
+#include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,7 @@ bool same(const GaitParameters& a, const GaitParameters& b) {
 }
 
 void answer_gait(const std::string& body) {
-  server::ApiRequest request;
+  http::ApiRequest request;
   request.method = "PUT";
   request.path = "/api/gait";
   request.content_type = "application/json";
@@ -33,16 +34,14 @@ void answer_gait(const std::string& body) {
   const GaitParameters live;  // the reference gait stands for the one walking
   const Sole& sole = robot().model.sole;
   try {
-    const GaitParameters gait = gait_from_json(server::json_body(request, true), live);
+    const GaitParameters gait = gait_from_json(http::json_body(request, true), live);
     validate(gait, sole);
     const GaitParameters again = gait_from_json(nlohmann::json::parse(gait_to_json(gait).dump()), live);
     require(same(gait, again), "an accepted gait is unchanged through gait_to_json, dump and gait_from_json");
   } catch (...) {
-    const server::ApiResponse answer = server::response_for_exception(std::current_exception());
+    const http::ApiResponse answer = api::answer_for(std::current_exception(), request.line());
     require(answer.status == 400, "a refused JSON body answers 400");
-    const nlohmann::json error = nlohmann::json::parse(answer.body).at("error");
-    require(error.at("code").is_string() && error.at("message").is_string(),
-            "the refusal is {\"error\": {\"code\", \"message\"}}");
+    require_api_error(answer.body);
   }
 }
 

@@ -3,7 +3,7 @@
 // folder whose name starts with the root's. Every file of the site says "inside: ..."; nothing
 // else does, so an answer 200 with any other body is a file served from outside the site.
 // Only 200, 400 and 404 may come back, the refusals as api.md error objects, and nothing thrown.
-#include "static_files.hpp"
+#include "http/static_files.hpp"
 
 #include "fuzz_check.hpp"
 
@@ -56,21 +56,19 @@ class WebRoot {
   fs::path base_;
 };
 
-const server::StaticFiles& site() {
+const http::StaticFiles& site() {
   static const WebRoot root;
-  static const server::StaticFiles files(root.web());
+  static const http::StaticFiles files(root.web());
   return files;
 }
 
-void check_answer(const server::ApiResponse& answer) {
+void check_answer(const http::ApiResponse& answer) {
   if (answer.status == 200) {
     require(answer.body.rfind("inside: ", 0) == 0, "only files of the site are served");
     return;
   }
   require(answer.status == 400 || answer.status == 404, "a refused path answers 400 or 404");
-  const nlohmann::json error = nlohmann::json::parse(answer.body).at("error");
-  require(error.at("code").is_string() && error.at("message").is_string(),
-          "the refusal is {\"error\": {\"code\", \"message\"}}");
+  require_api_error(answer.body);
 }
 
 }  // namespace

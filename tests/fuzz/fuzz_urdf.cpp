@@ -3,7 +3,7 @@
 // physics can use: finite positive masses and sole, unit joint axes, ordered joint limits.
 // Anything else thrown is a bug (urdf.hpp promises ModelError).
 #include "fuzz_check.hpp"
-#include "urdf.hpp"
+#include "engine/urdf.hpp"
 
 #include <cmath>
 #include <cstdint>

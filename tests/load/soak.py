@@ -37,7 +37,7 @@ import sys
 import threading
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "server"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from bopbop_server import SOURCE, Server, WebSocket  # noqa: E402
 
 GAITS = [{"step_period": 0.75, "step_length": 0.204}, {"step_period": 0.8, "step_length": 0.22}]

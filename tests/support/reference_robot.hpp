@@ -2,7 +2,7 @@
 // The robot of models/ (the URDF and the human gait data), loaded once per process: what the
 // engine tests, the figure tests and the benchmarks solve and walk. The build sets
 // BOPBOP_MODELS_DIR to the source tree's models/.
-#include "solver.hpp"
+#include "engine/offline_stage.hpp"
 
 namespace bopbop::test_support {
 

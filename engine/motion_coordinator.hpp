@@ -1,0 +1,153 @@
+#pragma once
+// The paper's second stage (abstract; section 3.4): the torques solved off-line "are passed to the
+// dynamics simulation module, which generates online the joint angular positions and velocities".
+// This is that module, the Motion Coordinator's work: forward dynamics H q̈ = P - h with the support
+// foot held (forward_dynamics.hpp), driven by the solved torques plus a tracking feedback, integrated
+// at the motion rate, step after step, on the ground of BopBop World (docs/online.md).
+//
+// Joint vectors here are in the actuated order (model.hpp): they name physical joints, so the state
+// needs no change at a step boundary; what changes is the tree (the other foot is held) and the
+// nominal, which for a left-support step is the solved right-support step mirrored (legs swapped,
+// waist roll negated: W = diag(+1, -1) on (pitch, roll)).
+#include "nominal.hpp"
+#include "zmp.hpp"
+#include "world.hpp"
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bopbop {
+// The tracking feedback: P_fb = H_aa(q) (w^2 e + 2 zeta w ė), e = q_ref - q. The inertia weighting
+// gives every joint error the same closed loop, ë + 2 zeta w ė + w^2 e = 0 near the nominal,
+// whatever the joint's inertia; on the nominal e = ė = 0 and the correction is exactly zero.
+struct TrackingGains {
+  double frequency = 10.0;  // Hz, w = 2 pi frequency
+  double damping = 1.0;    // zeta: critically damped
+};
+
+struct OnlineSettings {
+  double rate = 1000.0;  // Hz: motion steps per simulated second (fixed-step RK4, h = 1 / rate)
+  bool feedback = true;  // false: open loop, the solved torques alone
+  TrackingGains gains;
+  static constexpr Range kRate{200.0, 20000.0};
+};
+
+// Limits of a push on the trunk (the Director refuses others).
+constexpr double kMaxPushForce = 1000.0;    // N
+constexpr double kMaxPushDuration = 5.0;    // s
+
+// How far a landing may miss the ground and still be taken as a foot put down flat (m, rad).
+constexpr double kLandingHeight = 0.005, kLandingTilt = 0.05;
+
+// Each link's world pose at a step boundary, from the old support tree and from the new one:
+// continuity of the walk is that these agree.
+struct Boundary {
+  double time = -1.0;  // s, -1 before the first boundary
+  std::vector<Pose> before, after;  // one per Model::links entry
+};
+
+class MotionCoordinator {
+ public:
+  // Walks `gait` from its solved initial state, right foot flat with its sole centre at the world
+  // origin. ParameterError for a bad rate or gait.
+  MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
+                    OnlineSettings settings = {});
+
+  // One motion cycle: 1 / rate of simulated time (sub-stepped at ZMP breakpoints, the step
+  // boundary and the end of a push), then the sample: torques, ZMP, and the tipping checks.
+  // After a fall the time still advances and the robot stays where it fell.
+  void cycle();
+
+  void set_gait(std::shared_ptr<const Solution> gait);  // taken at the next step boundary
+  void push(const Vec3& force, double duration);         // N (world frame) on the trunk's mass centre, s
+  void reset();                                          // the start of the current gait, at the origin
+  void stop(const std::string& reason);                  // the walk ends (BopBop World: a stumble)
+
+  long cycles() const { return cycles_; }
+  double time() const { return time_; }                  // s since the start
+  double step_time() const { return time_ - step_start_; }
+  long step() const { return step_; }
+  Side support() const { return support_; }
+  bool fallen() const { return fallen_; }
+  const std::string& reason() const { return reason_; }  // why it fell
+  const std::shared_ptr<const Solution>& gait() const { return gait_->solution(); }
+  std::shared_ptr<const Solution> next_gait() const { return next_ ? next_->solution() : nullptr; }
+  const OnlineSettings& settings() const { return settings_; }
+
+  // The last sample (state at time()).
+  const VecA& q() const { return q_; }
+  const VecA& qd() const { return qd_; }
+  const VecA& torque() const { return torque_; }      // applied, N m
+  const VecA& feedback() const { return feedback_; }  // its feedback part, N m
+  Vec2 zmp() const { return zmp_; }                   // support-foot frame, m
+  Vec3 zmp_world() const { return origin_ + Vec3(zmp_.x(), zmp_.y(), 0.0); }
+  const Vec6& floor_wrench() const { return floor_wrench_; }  // on the robot, [n_O; f] in the support frame
+  Vec3 com_world() const;
+  const Vec3& support_origin() const { return origin_; }  // world position of the support sole centre
+  const Vec2& floor_angles() const { return floor_; }     // the held foot's roll and pitch (rad)
+  NominalPoint reference() const;                         // what the feedback tracks now
+
+  // World pose of every Model link (out resized once), and of the sole's corners of either foot.
+  void world_poses(std::vector<Pose>& out) const;
+  SoleCorners sole_corners(Side foot) const;
+  const Boundary& last_boundary() const { return boundary_; }
+
+ private:
+  struct Carrier {
+    int body = -1;
+    Pose in_body = Pose::Identity();  // the link frame in the tree body's frame
+  };
+  // The reference's offset after a step boundary: it starts where the old one ended and fades
+  // into the new nominal over the first step (quintic, C2): q_ref = q_nom + dq H0(tau) + dv D H1(tau).
+  struct Blend {
+    VecA dq = VecA::Zero(), dv = VecA::Zero();
+    double duration = 0.0;
+  };
+
+  const SupportTree& tree() const { return model_.support_tree(support_); }
+  void start(std::shared_ptr<const Nominal> gait);
+  void substep(double t0, double dt, bool pushed);
+  bool evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd, ForwardDynamicsData& d,
+                VecA& qdd, VecA& torque, VecA& fb, Vec6* floor) const;
+  void reference_at(double t, int segment, NominalPoint& out) const;
+  void sample();
+  void step_boundary(double t);
+  void fall(const std::string& reason);
+  void kinematics(TreeKinematics& kin) const;  // link frames of the current state
+  Pose world_pose(const TreeKinematics& kin, Side support, int link) const;
+  void record(const TreeKinematics& kin, std::vector<Pose>& out) const;
+
+  const Model& model_;
+  const World& world_;
+  OnlineSettings settings_;
+  double omega_;  // rad/s, 2 pi gains.frequency
+  std::array<std::vector<Carrier>, 2> carrier_;  // by support side, one per link
+  std::array<Vec3, 2> sole_centre_;              // in each foot's link frame, by side
+  double ankle_compensation_;  // support-ankle reference change per rad of held-foot pitch
+
+  std::shared_ptr<const Nominal> gait_, next_;
+  long cycles_ = 0;
+  double time_ = 0.0, step_start_ = 0.0;
+  long step_ = 0;
+  Side support_ = Side::right;
+  int segment_ = 0;
+  VecA q_, qd_;
+  Vec2 floor_ = Vec2::Zero();
+  Vec3 origin_ = Vec3::Zero();
+  Blend blend_;
+  Vec3 push_force_ = Vec3::Zero();
+  double push_end_ = -std::numeric_limits<double>::infinity();
+  bool fallen_ = false;
+  std::string reason_;
+
+  VecA qdd_, torque_, feedback_;
+  Vec6 floor_wrench_ = Vec6::Zero();
+  Vec2 zmp_ = Vec2::Zero();
+  bool sample_fresh_ = false;  // qdd_ is k1 of the next RK4 step
+  ForwardDynamicsData stage_, current_;
+  Boundary boundary_;
+};
+
+}  // namespace bopbop

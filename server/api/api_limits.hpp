@@ -1,0 +1,16 @@
+#pragma once
+// The REST API's limits, set on purpose: each bounds the work or the storage a client can make
+// the server take on, and each has the status a request past it gets (docs/api.md, "Limits").
+#include <cstddef>
+
+namespace bopbop::api {
+
+struct ApiLimits {
+  int solves_waiting = 8;          // solves (PUT /api/gait, POST /api/solve) running or queued: 429 beyond
+  int sweeps_running = 2;          // sweep jobs solving at once: 429 beyond
+  std::size_t sweep_points = 200;  // grid points of one sweep: 400 beyond
+  std::size_t sweeps_kept = 32;    // finished sweep jobs remembered (the oldest forgotten)
+  std::size_t presets = 1000;      // presets on disk: 429 beyond
+};
+
+}  // namespace bopbop::api

@@ -1,0 +1,114 @@
+#include "frame_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <cmath>
+
+namespace bopbop::api {
+
+namespace {
+
+// Appends JSON to a string; numbers at a fixed number of significant digits, non-finite as null.
+class JsonAppender {
+ public:
+  explicit JsonAppender(std::string& out) : out_(out) {}
+  JsonAppender& raw(const std::string& text) {
+    out_ += text;
+    return *this;
+  }
+  JsonAppender& raw(const char* text) {
+    out_ += text;
+    return *this;
+  }
+  JsonAppender& number(double v, int digits = 6) {
+    if (!std::isfinite(v)) return raw("null");
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits).ptr;
+    out_.append(buffer, end);
+    return *this;
+  }
+  JsonAppender& integer(long v) {
+    out_ += std::to_string(v);
+    return *this;
+  }
+  JsonAppender& boolean(bool v) { return raw(v ? "true" : "false"); }
+  template <std::size_t N>
+  JsonAppender& array(const std::array<double, N>& values) {
+    out_ += '[';
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i) out_ += ',';
+      number(values[i]);
+    }
+    out_ += ']';
+    return *this;
+  }
+  // {"name":value, ...} with the keys already quoted and followed by ':'.
+  JsonAppender& by_name(const std::vector<std::string>& keys, const JointValues& values) {
+    out_ += '{';
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i) out_ += ',';
+      raw(keys[i]).number(values[i]);
+    }
+    out_ += '}';
+    return *this;
+  }
+
+ private:
+  std::string& out_;
+};
+
+std::string quoted_key(const std::string& name) {
+  return nlohmann::json(name).dump() + ":";
+}
+
+}  // namespace
+
+FrameWriter::FrameWriter(const Model& model) {
+  for (const Link& link : model.links) link_keys_.push_back(quoted_key(link.name));
+  for (const Joint& joint : model.joints) joint_keys_.push_back(quoted_key(joint.name));
+}
+
+std::string FrameWriter::state(const Frame& f) const {
+  std::string out;
+  out.reserve(2048);
+  JsonAppender json(out);
+  json.raw("{\"type\":\"state\",\"index\":").integer(f.index);
+  json.raw(",\"time\":").number(f.time, 9);
+  json.raw(",\"step\":").integer(f.step);
+  json.raw(",\"support_foot\":\"").raw(side_name(f.support)).raw("\"");
+  json.raw(",\"paused\":").boolean(f.paused);
+  json.raw(",\"speed\":").number(f.speed);
+  json.raw(",\"tipping\":").boolean(f.tipping);
+  json.raw(",\"q\":").by_name(joint_keys_, f.q);
+  json.raw(",\"links\":{");
+  for (std::size_t i = 0; i < f.links.size() && i < link_keys_.size(); ++i) {
+    if (i) json.raw(",");
+    json.raw(link_keys_[i]).raw("{\"position\":").array(f.links[i].position);
+    json.raw(",\"orientation\":").array(f.links[i].orientation).raw("}");
+  }
+  json.raw("},\"zmp\":").array(f.zmp);
+  json.raw(",\"com\":").array(f.com);
+  json.raw(",\"pen\":").array(f.pen);
+  json.raw(",\"power\":").number(f.power);
+  json.raw(",\"joint_power\":").by_name(joint_keys_, f.joint_power);
+  json.raw("}");
+  return out;
+}
+
+std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id) {
+  nlohmann::json links = nlohmann::json::array(), joints = nlohmann::json::array();
+  for (const Link& link : model.links) links.push_back(link.name);
+  for (const Joint& joint : model.joints) joints.push_back(joint.name);
+  return nlohmann::json{{"type", "hello"},
+                        {"protocol", kProtocolVersion},
+                        {"session", session_id},
+                        {"version", BOPBOP_VERSION},
+                        {"rates", {{"display", rates.display}, {"motion", rates.motion}, {"world", rates.world}}},
+                        {"links", links},
+                        {"joints", joints},
+                        {"frame", "world"}}
+      .dump();
+}
+
+}  // namespace bopbop::api

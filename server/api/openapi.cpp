@@ -1,0 +1,270 @@
+#include "openapi.hpp"
+
+#include "http/access_control.hpp"
+#include "request_fields.hpp"
+#include "resources.hpp"
+#include "router.hpp"
+#include "engine/solution_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <map>
+
+namespace bopbop::api {
+
+namespace {
+
+using nlohmann::json;
+
+json ref(const std::string& schema) {
+  return {{"$ref", "#/components/schemas/" + schema}};
+}
+json number(const std::string& description) {
+  return {{"type", "number"}, {"description", description}};
+}
+json ranged(const Range& r, const std::string& description) {
+  return {{"type", "number"}, {"minimum", r.min}, {"maximum", r.max}, {"description", description}};
+}
+json object(json properties, json required = json::array()) {
+  json o = {{"type", "object"}, {"properties", std::move(properties)}};
+  if (!required.empty()) o["required"] = std::move(required);
+  return o;
+}
+json strict(json properties, json required = json::array()) {
+  json o = object(std::move(properties), std::move(required));
+  o["additionalProperties"] = false;
+  return o;
+}
+json array_of(json items) {
+  return {{"type", "array"}, {"items", std::move(items)}};
+}
+json vec3(const std::string& description) {
+  json v = array_of(json{{"type", "number"}});
+  v["minItems"] = 3;
+  v["maxItems"] = 3;
+  v["description"] = description;
+  return v;
+}
+
+json gait_schemas() {
+  json segment =
+      strict({{"until", number("phase of the step at which the segment ends, (0, 1], increasing; the last is 1")},
+              {"x", number("ZMP forward of the sole centre, m (inside the sole)")},
+              {"y", number("ZMP towards the inside, m (inside the sole)")}},
+             {"until", "x"});
+  json schedule = array_of(ref("ZmpSegment"));
+  schedule["minItems"] = 1;
+  schedule["maxItems"] = GaitParameters::kMaxSegments;
+  json gait = strict({{"step_period", ranged(GaitParameters::kPeriod, "s")},
+                      {"step_length", ranged(GaitParameters::kLength, "m")},
+                      {"zmp_schedule", schedule}});
+  gait["description"] =
+      "Unknown fields are refused. Absent fields keep their value (the live gait's for PUT /api/gait and "
+      "sweeps, the paper's reference gait otherwise).";
+  json summary_properties = {{"converged", {{"type", "boolean"}}}};
+  for (const char* field : kSummaryFields) summary_properties[field] = {{"type", "number"}};
+  json solved = object(
+      {{"gait", ref("GaitParameters")},
+       {"summary", ref("Summary")},
+       {"support_foot", {{"type", "string"}, {"enum", {"right", "left"}}}},
+       {"status", {{"type", "string"}, {"description", "PUT /api/gait: pending until the next step boundary"}}}});
+  json live = object({{"gait", ref("GaitParameters")},
+                      {"summary", ref("Summary")},
+                      {"support_foot", {{"type", "string"}}},
+                      {"pending",
+                       {{"description", "the gait taken at the next step boundary, or null"},
+                        {"nullable", true},
+                        {"allOf", {ref("SolvedGait")}}}}});
+  json per_joint = array_of(array_of(json{{"type", "number"}}));
+  json samples = object({{"t", array_of(json{{"type", "number"}})},
+                         {"q", per_joint},
+                         {"qd", per_joint},
+                         {"qdd", per_joint},
+                         {"torque", per_joint},
+                         {"power", per_joint},
+                         {"zmp", per_joint},
+                         {"com", per_joint},
+                         {"pen", per_joint}});
+  json solution = object({{"gait", ref("GaitParameters")},
+                          {"summary", ref("Summary")},
+                          {"support_foot", {{"type", "string"}}},
+                          {"frame", {{"type", "string"}}},
+                          {"joints", array_of(json{{"type", "string"}})},
+                          {"samples", samples}});
+  return {{"ZmpSegment", segment}, {"GaitParameters", gait}, {"Summary", object(summary_properties)},
+          {"SolvedGait", solved},  {"LiveGait", live},       {"Solution", solution}};
+}
+
+json sweep_schemas() {
+  json request = strict({{"parameter", {{"type", "string"}, {"enum", {"step_period", "step_length"}}}},
+                         {"from", number("first value, s or m, inside the parameter's range")},
+                         {"to", number("last value (inclusive)")},
+                         {"step", number("spacing, > 0; at most 200 points")},
+                         {"gait", ref("GaitParameters")}},
+                        {"parameter", "from", "to", "step"});
+  json result = object({{"gait", ref("GaitParameters")}, {"summary", ref("Summary")}, {"error", ref("ErrorDetail")}});
+  json sweep = object({{"id", {{"type", "string"}}},
+                       {"state", {{"type", "string"}, {"enum", {"running", "done", "cancelled"}}}},
+                       {"parameter", {{"type", "string"}}},
+                       {"done", {{"type", "integer"}}},
+                       {"total", {{"type", "integer"}}},
+                       {"elapsed", number("s")},
+                       {"results", array_of(result)}});
+  return {{"SweepRequest", request},
+          {"SweepStarted", object({{"id", {{"type", "string"}}},
+                                   {"state", {{"type", "string"}}},
+                                   {"total", {{"type", "integer"}}},
+                                   {"href", {{"type", "string"}}}})},
+          {"Sweep", sweep},
+          {"SweepList", object({{"sweeps", array_of(ref("Sweep"))}})}};
+}
+
+// figures.json of `bopbop figures` (docs/results.md, "The data for the web analysis view").
+json figures_schema() {
+  const json text = {{"type", "string"}}, numbers = array_of(json{{"type", "number"}});
+  json series = object({{"label", text},
+                        {"axis", {{"type", "string"}, {"enum", {"y", "y2"}}}},
+                        {"dashed", {{"type", "boolean"}}},
+                        {"points", {{"type", "boolean"}, {"description", "mark the grid points"}}},
+                        {"x", numbers},
+                        {"y", numbers}});
+  json marker = object(
+      {{"axis", {{"type", "string"}, {"enum", {"x", "y2"}}}}, {"value", {{"type", "number"}}}, {"label", text}});
+  json panel = object({{"title", text},
+                       {"x_label", text},
+                       {"y_label", text},
+                       {"y2_label", text},
+                       {"y2_range", numbers},
+                       {"markers", array_of(marker)},
+                       {"series", array_of(series)}});
+  json figure = object({{"id", text},
+                        {"number", {{"type", "integer"}, {"description", "the paper's figure, 4 to 7"}}},
+                        {"title", text},
+                        {"paper_caption", text},
+                        {"columns", array_of(object({{"name", text}, {"unit", text}, {"meaning", text}}))},
+                        {"panels", array_of(panel)}});
+  json claim = object({{"figure", {{"type", "integer"}}},
+                       {"verdict", {{"type", "string"}, {"enum", {"holds", "partly", "not reproduced"}}}},
+                       {"paper", text},
+                       {"bopbop", text}});
+  json document =
+      object({{"source", text},
+              {"robot", text},
+              {"reference_gait", ref("GaitParameters")},
+              {"figures", array_of(figure)},
+              {"claims", array_of(claim)},
+              {"infeasible", array_of(object({{"gait", ref("GaitParameters")}, {"error", ref("ErrorDetail")}}))}});
+  document["description"] = "Series values are in the units their labels name (degrees for trunk angles), else SI.";
+  return document;
+}
+
+json other_schemas() {
+  json detail =
+      object({{"code", {{"type", "string"}}}, {"message", {{"type", "string"}}}, {"field", {{"type", "string"}}}},
+             {"code", "message"});
+  return {{"ErrorDetail", detail},
+          {"Error", object({{"error", ref("ErrorDetail")}}, {"error"})},
+          {"Health", object({{"status", {{"type", "string"}}},
+                             {"version", {{"type", "string"}}},
+                             {"session", {{"type", "string"}}},
+                             {"uptime", number("s")}})},
+          {"Model", object({{"description", {{"type", "string"}}},
+                            {"mass", number("kg")},
+                            {"links", array_of(json{{"type", "object"}})},
+                            {"joints", array_of(json{{"type", "object"}})},
+                            {"sole", {{"type", "object"}}},
+                            {"pen", {{"type", "object"}}},
+                            {"feet", {{"type", "object"}}}})},
+          {"Sim", object({{"state", {{"type", "string"}, {"enum", {"running", "paused"}}}},
+                          {"paused", {{"type", "boolean"}}},
+                          {"speed", number("factor")},
+                          {"time", number("s")},
+                          {"step", {{"type", "integer"}}},
+                          {"support_foot", {{"type", "string"}}},
+                          {"tipping", {{"type", "boolean"}}},
+                          {"gait_pending", {{"type", "boolean"}}}})},
+          {"SimChange", strict({{"paused", {{"type", "boolean"}}}, {"speed", ranged({0.1, 4.0}, "speed factor")}})},
+          {"Push", strict({{"force", vec3("N, world frame, on the trunk's mass centre")}, {"duration", number("s")}},
+                          {"force", "duration"})},
+          {"Accepted", object({{"accepted", {{"description", "the command posted to the Director's mailbox"}}},
+                               {"applies", {{"type", "string"}}}})},
+          {"Stats", object({{"director", {{"type", "object"}}}, {"server", {{"type", "object"}}}})},
+          {"Preset", object({{"name", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]{1,64}$"}}},
+                             {"gait", ref("GaitParameters")}})},
+          {"PresetList", object({{"presets", array_of(ref("Preset"))}})},
+          {"Figures", figures_schema()},
+          {"OpenApi", {{"type", "object"}}}};
+}
+
+const std::map<int, const char*> kErrorMeaning = {
+    {400, "malformed or out of range: the field and the accepted range are named"},
+    {404, "unknown path or name"},
+    {405, "wrong method"},
+    {413, "body larger than 64 KiB"},
+    {415, "body not sent as application/json"},
+    {422, "well-formed but infeasible: no periodic gait (the reason is given); nothing changed"},
+    {401, "the server has an access token and the request did not carry it (Authorization: Bearer)"},
+    {429, "over a limit (solves waiting, sweeps running, presets kept); Retry-After when it is temporary"},
+};
+
+json path_parameters(const std::string& path) {
+  json parameters = json::array();
+  for (std::size_t open = path.find('{'); open != std::string::npos; open = path.find('{', open + 1)) {
+    const std::string name = path.substr(open + 1, path.find('}', open) - open - 1);
+    parameters.push_back({{"name", name}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}}});
+  }
+  return parameters;
+}
+
+json operation(const Route& route) {
+  json op = {{"summary", route.summary}};
+  const json parameters = path_parameters(route.path);
+  if (!parameters.empty()) op["parameters"] = parameters;
+  if (!route.request_schema.empty())
+    op["requestBody"] = {{"required", route.body_required},
+                         {"content", {{"application/json", {{"schema", ref(route.request_schema)}}}}}};
+  json success = {{"description", "success"}};
+  if (!route.response_schema.empty())
+    success["content"] = {{"application/json", {{"schema", ref(route.response_schema)}}}};
+  json responses = {{std::to_string(route.success), success}};
+  std::vector<int> errors = route.errors;
+  if (http::changes_state(route.method)) errors.push_back(401);  // every change, when the server has a token
+  for (int status : errors)
+    responses[std::to_string(status)] = {{"description", kErrorMeaning.at(status)},
+                                         {"content", {{"application/json", {{"schema", ref("Error")}}}}}};
+  op["responses"] = responses;
+  return op;
+}
+
+
+}  // namespace
+
+json openapi_document(const std::vector<Route>& routes) {
+  json paths = json::object();
+  for (const Route& route : routes) paths[route.path][lowercase(route.method)] = operation(route);
+  paths["/ws"]["get"] = {{"summary",
+                          "The WebSocket stream (server to client): hello, then one state frame per display tick; "
+                          "gait, sweep and error messages"},
+                         {"responses",
+                          {{"101", {{"description", "Switching Protocols: see docs/api.md for the messages"}}},
+                           {"426", {{"description", "not a WebSocket upgrade"}}}}}};
+  json schemas = gait_schemas();
+  schemas.update(sweep_schemas());
+  schemas.update(other_schemas());
+  return {{"openapi", "3.0.3"},
+          {"info",
+           {{"title", "BopBop"},
+            {"version", BOPBOP_VERSION},
+            {"description",
+             "Biped walking simulator: the REST API of bopbop serve. Errors are {\"error\": {code, message, field}}; "
+             "503 when the server holds its maximum of connections."}}},
+          {"paths", paths},
+          {"components", {{"schemas", schemas}}}};
+}
+
+void get_openapi(ApiContext& context, Call& call) {
+  call.respond(raw_json(context.openapi_body));
+}
+
+}  // namespace bopbop::api

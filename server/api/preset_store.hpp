@@ -1,0 +1,41 @@
+#pragma once
+// Saved gait parameters, one JSON file per preset in the data folder. Every write is atomic
+// (temporary file, fsync, rename, fsync of the folder): a crash or a stop leaves the old
+// preset or the new one, never half of one.
+#include "engine/gait.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bopbop::api {
+
+class PresetStore {
+ public:
+  // Creates the folder (made absolute) if missing, and removes the temporary files of a server
+  // killed mid-write.
+  PresetStore(std::filesystem::path folder, std::size_t max_presets);
+
+  // A name is 1 to 64 of A-Z a-z 0-9 _ - (so that it is a safe file name): ApiError 400 otherwise.
+  static void check_name(const std::string& name);
+
+  std::vector<std::pair<std::string, GaitParameters>> list() const;
+  std::optional<GaitParameters> get(const std::string& name) const;
+  bool put(const std::string& name, const GaitParameters& gait);  // true when it is new; 429 past the cap
+  bool remove(const std::string& name);
+
+ private:
+  std::filesystem::path file_of(const std::string& name) const;
+  std::optional<GaitParameters> read(const std::filesystem::path& file) const;
+  std::size_t count() const;
+
+  std::filesystem::path folder_;
+  std::size_t max_;
+  mutable std::mutex mutex_;  // one writer at a time; readers never see a partial file anyway
+};
+
+}  // namespace bopbop::api

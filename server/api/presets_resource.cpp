@@ -1,0 +1,52 @@
+// GET /api/presets, GET, PUT and DELETE /api/presets/{name}: saved gait parameters.
+#include "resources.hpp"
+
+#include "engine/solution_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace bopbop::api {
+
+using nlohmann::json;
+
+void list_presets(ApiContext& context, Call& call) {
+  json presets = json::array();
+  for (const auto& [name, gait] : context.presets.list()) presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
+  call.respond(http::json_response(200, {{"presets", presets}}));
+}
+
+void get_preset(ApiContext& context, Call& call) {
+  const std::string& name = call.params.at(0);
+  const auto gait = context.presets.get(name);
+  if (!gait) throw ApiError(404, "not_found", "no preset " + name);
+  call.respond(http::json_response(200, {{"name", name}, {"gait", gait_to_json(*gait)}}));
+}
+
+// A partial body keeps the paper's reference values: a preset is complete on disk. Writes and
+// deletes (fsyncs: milliseconds to tens of them) run on a worker.
+void put_preset(ApiContext& context, Call& call) {
+  const std::string name = call.params.at(0);
+  PresetStore::check_name(name);
+  const GaitParameters gait = gait_from_json(http::json_body(call.request, true));
+  validate(gait, context.robot.model.sole);
+  context.workers.run(call.request, call.respond, [&context, name, gait] {
+    const bool created = context.presets.put(name, gait);
+    ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
+    if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
+    return response;
+  });
+}
+
+void delete_preset(ApiContext& context, Call& call) {
+  const std::string name = call.params.at(0);
+  PresetStore::check_name(name);
+  context.workers.run(call.request, call.respond, [&context, name] {
+    if (!context.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
+    ApiResponse response;
+    response.status = 204;
+    response.content_type.clear();
+    return response;
+  });
+}
+
+}  // namespace bopbop::api

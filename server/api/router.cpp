@@ -1,0 +1,123 @@
+#include "router.hpp"
+
+#include "error_answers.hpp"
+#include "openapi.hpp"
+#include "resources.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+
+namespace bopbop::api {
+
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 1;  // after the leading '/'
+  while (start <= path.size()) {
+    const std::size_t end = std::min(path.find('/', start), path.size());
+    parts.push_back(path.substr(start, end - start));
+    start = end + 1;
+  }
+  return parts;
+}
+
+// The {name} segments when `path` matches `pattern`, nothing otherwise.
+std::optional<std::vector<std::string>> match(const std::vector<std::string>& pattern,
+                                              const std::vector<std::string>& path) {
+  if (pattern.size() != path.size()) return std::nullopt;
+  std::vector<std::string> params;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i].front() == '{' && !path[i].empty())
+      params.push_back(path[i]);
+    else if (pattern[i] != path[i])
+      return std::nullopt;
+  }
+  return params;
+}
+
+}  // namespace
+
+Router::Router(ApiContext& context) : context_(context) {
+  // clang-format off: one route per entry; method, path, handler, then the OpenAPI summary,
+  // request and response schemas, success status and documented errors.
+  routes_ = {
+      {"GET", "/api/health", get_health,
+       "Liveness, version and session id", "", "Health", 200, {}},
+      {"GET", "/api/model", get_model,
+       "The robot: links, visuals, joints, sole, pen, masses", "", "Model", 200, {}},
+      {"GET", "/api/gait", get_gait,
+       "The live gait with its summary, and the one waiting for the next step boundary", "", "LiveGait", 200, {}},
+      {"PUT", "/api/gait", put_gait,
+       "Set the live gait (partial bodies keep the other fields); solved first, taken at the next step boundary",
+       "GaitParameters", "SolvedGait", 200, {400, 413, 415, 422, 429}},
+      {"POST", "/api/solve", post_solve,
+       "Solve a gait (stateless); Accept: text/csv for CSV; ?rate=HZ (10 to 5000, default 250)",
+       "GaitParameters", "Solution", 200, {400, 413, 415, 422, 429}, false},
+      {"POST", "/api/sweeps", post_sweep,
+       "Start a sweep job over step_period or step_length", "SweepRequest", "SweepStarted", 202, {400, 413, 415, 429}},
+      {"GET", "/api/sweeps", list_sweeps,
+       "The sweep jobs remembered, with their progress", "", "SweepList", 200, {}},
+      {"GET", "/api/sweeps/{id}", get_sweep,
+       "A sweep's progress, then its results (Accept: text/csv for CSV once finished)", "", "Sweep", 200, {404}},
+      {"DELETE", "/api/sweeps/{id}", delete_sweep,
+       "Cancel a sweep (it stops between points)", "", "Accepted", 202, {404}},
+      {"GET", "/api/sim", get_sim,
+       "The live simulation: running or paused, speed, time, step, support foot", "", "Sim", 200, {}},
+      {"PUT", "/api/sim", put_sim,
+       "Pause, resume or change the speed factor (0.1 to 4)", "SimChange", "Accepted", 202, {400, 413, 415}},
+      {"POST", "/api/sim/reset", post_reset,
+       "Back to the start of the current gait", "", "Accepted", 202, {400, 415}},
+      {"POST", "/api/sim/push", post_push,
+       "Push the trunk: force (N, world frame) for a duration (s)", "Push", "Accepted", 202, {400, 413, 415}},
+      {"GET", "/api/stats", get_stats,
+       "The Producer's figures, and the server's: clients, frames sent and dropped", "", "Stats", 200, {}},
+      {"GET", "/api/presets", list_presets,
+       "Saved gait parameters", "", "PresetList", 200, {}},
+      {"GET", "/api/presets/{name}", get_preset,
+       "One preset", "", "Preset", 200, {400, 404}},
+      {"PUT", "/api/presets/{name}", put_preset,
+       "Save gait parameters under a name (1 to 64 of A-Z a-z 0-9 _ -); 201 when new",
+       "GaitParameters", "Preset", 200, {400, 413, 415, 429}},
+      {"DELETE", "/api/presets/{name}", delete_preset,
+       "Delete a preset", "", "", 204, {400, 404}},
+      {"GET", "/api/figures", get_figures,
+       "The paper's Figures 4 to 7 ready to draw: figures.json of bopbop figures; made once, then 304 on "
+       "If-None-Match with its ETag", "", "Figures", 200, {}},
+      {"GET", "/api/openapi.json", get_openapi,
+       "This document", "", "OpenApi", 200, {}},
+  };
+  // clang-format on
+  for (Route& route : routes_) route.pattern = split_path(route.path);
+  context_.openapi_body = openapi_document(routes_).dump();
+}
+
+void Router::handle(const ApiRequest& request, Responder respond) const {
+  const std::vector<std::string> path = split_path(request.path);
+  const std::string method = request.method == "HEAD" ? "GET" : request.method;  // HEAD: the GET without its body
+  std::string allowed;
+  for (const Route& route : routes_) {
+    const auto params = match(route.pattern, path);
+    if (!params) continue;
+    if (route.method != method) {
+      allowed += (allowed.empty() ? "" : ", ") + route.method;
+      continue;
+    }
+    Call call{request, *params, respond};
+    try {
+      route.handler(context_, call);
+    } catch (...) {
+      respond(answer_for(std::current_exception(), request.line()));
+    }
+    return;
+  }
+  if (allowed.empty())
+    return respond(http::error_response(ApiError(404, "not_found", "no endpoint " + request.path)));
+  ApiResponse response = http::error_response(
+      ApiError(405, "method_not_allowed", request.method + " is not allowed on " + request.path + " (allowed: " + allowed + ")"));
+  response.headers.emplace_back("Allow", allowed);
+  respond(std::move(response));
+}
+
+}  // namespace bopbop::api

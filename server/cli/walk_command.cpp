@@ -1,0 +1,148 @@
+// `bopbop walk`: the live walk without a browser. The gait is solved, then the Director is ticked
+// (Director::tick, no wall clock: the output is as fast as the machine and the same on every run)
+// and every frame is written: CSV, one row per frame, or JSON Lines, the WebSocket's own messages
+// (a hello, then one state frame per line).
+#include "subcommands.hpp"
+
+#include "api/frame_json.hpp"
+#include "engine/director.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace bopbop::cli {
+
+namespace {
+
+struct WalkOptions {
+  int steps = 4;
+  std::string format;
+  GaitParameters gait;
+  DirectorRates rates;
+};
+
+WalkOptions walk_options(const Arguments& args) {
+  WalkOptions o;
+  o.steps = args.integer("steps", 1, 100000);
+  o.format = args.text("format");
+  if (o.format != "csv" && o.format != "json") throw UsageError("--format must be csv or json, got '" + o.format + "'");
+  o.gait = gait_from_flags(args);
+  o.rates.display = args.number("rate-display", DirectorRates::kDisplay, "Hz");
+  o.rates.motion = args.number("rate-motion", DirectorRates::kMotion, "Hz");
+  o.rates.world = args.number("rate-world", DirectorRates::kWorld, "Hz");
+  return o;
+}
+
+// CSV: '#' lines saying what the columns are, a header, then one row per frame.
+class CsvFrames {
+ public:
+  CsvFrames(const Model& model, const WalkOptions& o, std::ostream& out) : out_(out) {
+    out_ << std::setprecision(10);
+    out_ << "# bopbop walk: step_period " << o.gait.step_period << " s, step_length " << o.gait.step_length << " m, "
+         << o.steps << " steps; rates: display " << o.rates.display << " Hz, motion " << o.rates.motion
+         << " Hz, world " << o.rates.world << " Hz\n"
+         << "# world frame: x forward, y left, z up; m, rad, W; link orientations are unit quaternions w x y z;"
+            " time is the simulated state's\n";
+    out_ << "index,time,step,support,tipping,power,zmp_x,zmp_y,zmp_z,com_x,com_y,com_z,pen_x,pen_y,pen_z";
+    for (const Joint& j : model.joints) out_ << ",q:" << j.name;
+    for (const Joint& j : model.joints) out_ << ",power:" << j.name;
+    for (const Link& l : model.links)
+      for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out_ << "," << l.name << ":" << c;
+    out_ << "\n";
+  }
+  void write(const Frame& f) {
+    out_ << f.index << "," << f.time << "," << f.step << "," << side_name(f.support) << ","
+         << (f.tipping ? "true" : "false") << "," << f.power;
+    for (const auto* v : {&f.zmp, &f.com, &f.pen})
+      for (double x : *v) out_ << "," << x;
+    for (double x : f.q) out_ << "," << x;
+    for (double x : f.joint_power) out_ << "," << x;
+    for (const LinkPose& p : f.links) {
+      for (double x : p.position) out_ << "," << x;
+      for (double x : p.orientation) out_ << "," << x;
+    }
+    out_ << "\n";
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+// JSON Lines: the messages a WebSocket client receives.
+class JsonFrames {
+ public:
+  JsonFrames(const Model& model, const DirectorRates& rates, std::ostream& out) : writer_(model), out_(out) {
+    out_ << api::hello_message(model, rates, "bopbop-walk") << "\n";
+  }
+  void write(const Frame& f) { out_ << writer_.state(f) << "\n"; }
+
+ private:
+  api::FrameWriter writer_;
+  std::ostream& out_;
+};
+
+// Ticks until the walk has made `steps` steps (frames of steps 0 to steps - 1 are written) or tips.
+template <class Writer>
+bool walk(Director& director, int steps, Writer& writer) {
+  for (;;) {
+    const Frame& f = director.tick();
+    if (f.step >= steps) return true;
+    writer.write(f);
+    if (f.tipping) return false;
+  }
+}
+
+int run_walk(const Arguments& args) {
+  const WalkOptions o = walk_options(args);
+  const Robot robot = load_robot_flag(args);
+  SolveOptions solve;
+  solve.rate = std::min(o.rates.motion, SolveOptions::kRate.max);  // samples at the motion rate where it can
+  std::shared_ptr<const Solution> gait;
+  try {
+    gait = std::make_shared<const Solution>(solve_gait(robot.model, robot.human, o.gait, solve));
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  } catch (const InfeasibleGait& e) {
+    std::cerr << "bopbop walk: infeasible gait: " << e.what() << "\n";
+    return kExitInfeasible;
+  }
+  Output output(args);
+  std::ostream& out = output.stream();
+  Director director(robot, gait, o.rates);
+  bool walked;
+  if (o.format == "csv") {
+    CsvFrames writer(robot.model, o, out);
+    walked = walk(director, o.steps, writer);
+  } else {
+    JsonFrames writer(robot.model, o.rates, out);
+    walked = walk(director, o.steps, writer);
+  }
+  out.flush();
+  if (walked) return kExitOk;
+  std::cerr << "bopbop walk: the robot tipped: " << director.status().tipping_reason << "\n";
+  return kExitTipped;
+}
+
+}  // namespace
+
+SubcommandEntry walk_subcommand() {
+  return {{"walk",
+           "Walk the gait live (the online dynamics under the Director) and write every frame; exit 4 if it tips.",
+           {{"steps", "N", "steps to walk (1 to 100000)", "4"},
+            {"format", "csv|json", "csv: one row per frame; json: JSON Lines, the WebSocket's hello then state frames",
+             "csv"},
+            {"period", "S", kPeriodHelp, "0.75"},
+            {"length", "M", kLengthHelp, "0.204"},
+            kZmpFlag,
+            {"rate-display", "HZ", ranged("frames per simulated second", DirectorRates::kDisplay), "60"},
+            {"rate-motion", "HZ", ranged("forward-dynamics steps per simulated second", DirectorRates::kMotion), "1000"},
+            {"rate-world", "HZ", ranged("BopBop World's cycles per simulated second", DirectorRates::kWorld), "100"},
+            kOutFlag,
+            kModelsFlag}},
+          run_walk};
+}
+
+}  // namespace bopbop::cli

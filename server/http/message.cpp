@@ -1,0 +1,69 @@
+#include "message.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <iostream>
+
+namespace bopbop::http {
+
+namespace {
+
+bool is_json(const std::string& content_type) {
+  std::string type;  // the media type before any parameters, in lower case, without spaces
+  for (const char c : content_type.substr(0, content_type.find(';')))
+    if (c != ' ') type += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return type == "application/json";
+}
+
+}  // namespace
+
+nlohmann::json json_body(const ApiRequest& request, bool required) {
+  if (request.body.empty()) {
+    if (required) throw ApiError(400, "malformed_json", "the request needs a JSON object as its body");
+    return nullptr;
+  }
+  if (!is_json(request.content_type))
+    throw ApiError(
+        415, "unsupported_media_type",
+        "the body must be JSON, sent with Content-Type: application/json (got '" + request.content_type + "')");
+  nlohmann::json body;
+  try {
+    body = nlohmann::json::parse(request.body);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for a number past double
+    throw ApiError(400, "malformed_json", std::string("the body is not valid JSON: ") + e.what());
+  }
+  if (!body.is_object())
+    throw ApiError(400, "malformed_json", std::string("the body must be a JSON object, got ") + body.type_name());
+  return body;
+}
+
+ApiResponse json_response(int status, const nlohmann::json& body) {
+  ApiResponse response;
+  response.status = status;
+  // Messages quote what the client sent (a path, a header, a bad body): bytes that are not UTF-8
+  // go out as U+FFFD instead of throwing, so that every refusal still gets its answer.
+  response.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return response;
+}
+
+ApiResponse error_response(const ApiError& error) {
+  nlohmann::json detail = {{"code", error.code()}, {"message", error.what()}};
+  if (!error.field().empty()) detail["field"] = error.field();
+  ApiResponse response = json_response(error.status(), {{"error", detail}});
+  if (error.retry_after() > 0) response.headers.emplace_back("Retry-After", std::to_string(error.retry_after()));
+  return response;
+}
+
+ApiResponse internal_error_response(const RequestLine& request, const std::string& what) {
+  const std::string id = std::to_string(request.id);
+  // One write of the whole line, so that lines from several threads do not interleave.
+  std::cerr << ("bopbop serve: 500 on request " + id + " (" + request.method + " " + request.path +
+                "): " + what + "\n");
+  ApiResponse response = error_response(ApiError(
+      500, "internal_error", "the server failed on this request; its log has the reason under request " + id));
+  response.headers.emplace_back("X-Request-Id", id);
+  return response;
+}
+
+}  // namespace bopbop::http
