@@ -45,7 +45,7 @@ struct ApiContext {
   }
 };
 
-// One request being answered: the request, the {name} segments of its path, and the responder.
+/// One request being answered: the request, the {name} segments of its path, and the responder.
 struct Call {
   const ApiRequest& request;
   std::vector<std::string> params;

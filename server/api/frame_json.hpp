@@ -14,8 +14,8 @@ constexpr int kProtocolVersion = 1;
 class FrameWriter {
  public:
   explicit FrameWriter(const Model& model);
-  // {"type":"state", ...}: time, step, support foot, joint angles by name, world pose of every
-  // link by name, ZMP, centre of mass, pen, power (total and per joint), tipping.
+  /// {"type":"state", ...}: time, step, support foot, joint angles by name, world pose of every
+  /// link by name, ZMP, centre of mass, pen, power (total and per joint), tipping.
   std::string state(const Frame& frame) const;
 
  private:
@@ -23,7 +23,7 @@ class FrameWriter {
   std::vector<std::string> joint_keys_;  // in the actuated order
 };
 
-// {"type":"hello"}: protocol version, session id, rates, link and joint names.
+/// {"type":"hello"}: protocol version, session id, rates, link and joint names.
 std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id);
 
 }  // namespace bopbop::api

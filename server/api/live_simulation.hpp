@@ -18,22 +18,25 @@ namespace bopbop::api {
 
 class LiveSimulation {
  public:
+  /// The Director for `gait` (solved) on `robot` (which must outlive it), not yet running.
+  /// @throws ParameterError for rates out of range or a gait it cannot walk (Director's).
   LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
                  DirectorRates rates = {});
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
 
-  void start();
-  void stop();  // joins the loop; idempotent
+  void start();  ///< starts the loop's thread
+  void stop();   ///< stops and joins the loop; idempotent
 
-  void post(Command command) { director_.post(std::move(command)); }  // ParameterError on a bad value
+  /// To the Director's mailbox. @throws ParameterError naming the field of a bad value, MailboxFull.
+  void post(Command command) { director_.post(std::move(command)); }
   SimStatus status() const { return director_.status(); }
   ProducerStats stats() const { return director_.stats(); }
   const DirectorRates& rates() const { return director_.rates(); }
 
-  // The body of GET /api/gait, serialised once per change of the walked or pending gait:
-  // that endpoint is the one scripts poll.
+  /// The body of GET /api/gait, serialised once per change of the walked or pending gait:
+  /// that endpoint is the one scripts poll.
   std::shared_ptr<const std::string> gait_body() const;
 
  private:
@@ -54,7 +57,7 @@ class LiveSimulation {
   mutable std::shared_ptr<const std::string> cached_body_;
 };
 
-// The JSON of a gait with its summary: {"gait": ..., "summary": ..., "support_foot": ...}.
+/// The JSON of a gait with its summary: {"gait": ..., "summary": ..., "support_foot": ...}.
 nlohmann::json solved_gait_json(const Solution& solution);
 
 }  // namespace bopbop::api

@@ -14,18 +14,25 @@
 
 namespace bopbop::api {
 
+/// The presets of `bopbop serve --data DIR`: one {name}.json per preset, written atomically.
 class PresetStore {
  public:
-  // Creates the folder (made absolute) if missing, and removes the temporary files of a server
-  // killed mid-write.
+  /// Creates the folder (made absolute) if missing, and removes the temporary files of a server
+  /// killed mid-write. @throws std::filesystem::filesystem_error when the folder cannot be made.
   PresetStore(std::filesystem::path folder, std::size_t max_presets);
 
-  // A name is 1 to 64 of A-Z a-z 0-9 _ - (so that it is a safe file name): ApiError 400 otherwise.
+  /// A name is 1 to 64 of A-Z a-z 0-9 _ - (so that it is a safe file name).
+  /// @throws ApiError 400 naming "name" otherwise.
   static void check_name(const std::string& name);
 
+  /// Every preset that parses, sorted by name (a file edited into something else is left out).
   std::vector<std::pair<std::string, GaitParameters>> list() const;
+  /// The preset, or nullopt when there is none. @throws ApiError 400 for a bad name.
   std::optional<GaitParameters> get(const std::string& name) const;
-  bool put(const std::string& name, const GaitParameters& gait);  // true when it is new; 429 past the cap
+  /// Writes the preset durably; true when it is new. @throws ApiError 400 for a bad name, 429
+  /// past max_presets; std::system_error when the disk refuses.
+  bool put(const std::string& name, const GaitParameters& gait);
+  /// Deletes the preset durably; false when there was none. @throws ApiError 400 for a bad name.
   bool remove(const std::string& name);
 
  private:

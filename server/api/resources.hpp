@@ -7,46 +7,46 @@
 
 namespace bopbop::api {
 
-// health and stats (stats_resource.cpp)
+/// health and stats (stats_resource.cpp)
 void get_health(ApiContext& context, Call& call);
 void get_stats(ApiContext& context, Call& call);
 
-// the robot (model_resource.cpp) and this API's OpenAPI document (openapi.cpp)
+/// the robot (model_resource.cpp) and this API's OpenAPI document (openapi.cpp)
 void get_model(ApiContext& context, Call& call);
 void get_openapi(ApiContext& context, Call& call);
 
-// the live gait (gait_resource.cpp)
+/// the live gait (gait_resource.cpp)
 void get_gait(ApiContext& context, Call& call);
 void put_gait(ApiContext& context, Call& call);
 
-// the live simulation (sim_resource.cpp)
+/// the live simulation (sim_resource.cpp)
 void get_sim(ApiContext& context, Call& call);
 void put_sim(ApiContext& context, Call& call);
 void post_reset(ApiContext& context, Call& call);
 void post_push(ApiContext& context, Call& call);
 
-// stateless solves (solve_resource.cpp)
+/// stateless solves (solve_resource.cpp)
 void post_solve(ApiContext& context, Call& call);
 
-// sweep jobs (sweeps_resource.cpp)
+/// sweep jobs (sweeps_resource.cpp)
 void post_sweep(ApiContext& context, Call& call);
 void list_sweeps(ApiContext& context, Call& call);
 void get_sweep(ApiContext& context, Call& call);
 void delete_sweep(ApiContext& context, Call& call);
 
-// saved gait parameters (presets_resource.cpp)
+/// saved gait parameters (presets_resource.cpp)
 void list_presets(ApiContext& context, Call& call);
 void get_preset(ApiContext& context, Call& call);
 void put_preset(ApiContext& context, Call& call);
 void delete_preset(ApiContext& context, Call& call);
 
-// the paper's figures (figures_resource.cpp)
+/// the paper's figures (figures_resource.cpp)
 void get_figures(ApiContext& context, Call& call);
 
-// What GET /api/figures serves: figures.json of `bopbop figures`, made by the same function.
+/// What GET /api/figures serves: figures.json of `bopbop figures`, made by the same function.
 std::string paper_figures_body(const Robot& robot);
 
-// Answers with `body`, already JSON.
+/// Answers with `body`, already JSON.
 ApiResponse raw_json(std::string body);
 
 }  // namespace bopbop::api

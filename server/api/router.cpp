@@ -40,7 +40,8 @@ std::optional<std::vector<std::string>> match(const std::vector<std::string>& pa
 }  // namespace
 
 Router::Router(ApiContext& context) : context_(context) {
-  // clang-format off: one route per entry; method, path, handler, then the OpenAPI summary,
+  // clang-format off
+  // One route per entry: method, path, handler, then the OpenAPI summary,
   // request and response schemas, success status and documented errors.
   routes_ = {
       {"GET", "/api/health", get_health,

@@ -15,7 +15,7 @@ using Handler = void (*)(ApiContext&, Call&);
 struct Route {
   std::string method, path;  // "GET", "/api/presets/{name}"
   Handler handler;
-  // For the OpenAPI document:
+  /// For the OpenAPI document:
   std::string summary;
   std::string request_schema;   // name of the JSON body's schema; empty: no body
   std::string response_schema;  // name of the success body's schema; empty: none
@@ -27,10 +27,10 @@ struct Route {
 
 class Router {
  public:
-  // Builds the table and writes the OpenAPI document into context.openapi_body.
+  /// Builds the table and writes the OpenAPI document into context.openapi_body.
   explicit Router(ApiContext& context);
 
-  // Answers through `respond` exactly once, now or later from a worker; never throws.
+  /// Answers through `respond` exactly once, now or later from a worker; never throws.
   void handle(const ApiRequest& request, Responder respond) const;
   const std::vector<Route>& routes() const { return routes_; }
 

@@ -19,23 +19,24 @@ namespace bopbop::api {
 
 class SweepJobs {
  public:
-  // `announce` gets each progress message ({"type":"sweep", ...}) for the WebSocket clients.
+  /// `announce` gets each progress message ({"type":"sweep", ...}) for the WebSocket clients.
   SweepJobs(const Robot& robot, const ApiLimits& limits, std::function<void(std::string)> announce);
   ~SweepJobs();  // cancels what runs and waits for it
   SweepJobs(const SweepJobs&) = delete;
   SweepJobs& operator=(const SweepJobs&) = delete;
 
-  // The job's id; ApiError 429 when limits.sweeps_running jobs already run.
+  /// Starts solving `grid` on a thread of its own; returns the job's id.
+  /// @throws ApiError 429 too_many_sweeps when limits.sweeps_running jobs already run.
   std::string start(const std::string& parameter, const std::vector<GaitParameters>& grid);
 
-  // Progress, and the results once finished; nullopt for an unknown id.
+  /// Progress, and the results once finished; nullopt for an unknown id.
   std::optional<nlohmann::json> describe(const std::string& id) const;
-  // The finished results as CSV (api.md "A sweep"); nullopt for an unknown or unfinished job.
+  /// The finished results as CSV (api.md "A sweep"); nullopt for an unknown or unfinished job.
   std::optional<std::string> results_csv(const std::string& id) const;
-  nlohmann::json list() const;
-  bool cancel(const std::string& id);  // false for an unknown id
-  int running() const;
-  void stop_all();
+  nlohmann::json list() const;          ///< {"sweeps": [progress, ...]}, oldest first
+  bool cancel(const std::string& id);    ///< stops the job between points; false for an unknown id
+  int running() const;                   ///< jobs solving now
+  void stop_all();                       ///< cancels every job and waits for them
 
  private:
   struct Job;

@@ -15,23 +15,23 @@ namespace bopbop::api {
 
 class Workers {
  public:
-  // `off_loop` runs a job on a worker thread.
+  /// `off_loop` runs a job on a worker thread.
   Workers(const Robot& robot, int max_solves_waiting, std::function<void(std::function<void()>)> off_loop)
       : robot_(robot), max_waiting_(max_solves_waiting), off_loop_(std::move(off_loop)) {}
 
-  // Runs `work` (returning the answer) on a worker and answers `respond` with it; what it throws
-  // becomes the error answer of answer_for().
+  /// Runs `work` (returning the answer) on a worker and answers `respond` with it; what it throws
+  /// becomes the error answer of answer_for().
   template <class Work>
   void run(const http::ApiRequest& request, http::Responder respond, Work work);
 
-  // The same for work that solves. @throws ApiError 429 too_many_solves (Retry-After: 1) when
-  // max_solves_waiting solves already run or wait.
+  /// The same for work that solves. @throws ApiError 429 too_many_solves (Retry-After: 1) when
+  /// max_solves_waiting solves already run or wait.
   template <class Work>
   void solve(const http::ApiRequest& request, http::Responder respond, Work work);
 
-  // solve_gait, counted and timed for /api/stats. Throws what solve_gait throws.
+  /// solve_gait, counted and timed for /api/stats. Throws what solve_gait throws.
   Solution timed_solve(const GaitParameters& gait, const SolveOptions& options);
-  // From `neighbour` first (a small change converges in a few iterations), cold if that fails.
+  /// From `neighbour` first (a small change converges in a few iterations), cold if that fails.
   Solution solve_warm(const GaitParameters& gait, const Solution& neighbour);
 
   long solves() const { return solves_.load(); }

@@ -35,7 +35,7 @@ class Arguments {
   bool help() const { return help_; }
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   std::string text(const std::string& name) const;                 // the value, or the default
-  // The value as a number inside `range`: UsageError "--name must be a number between ..." otherwise.
+  /// The value as a number inside `range`: UsageError "--name must be a number between ..." otherwise.
   double number(const std::string& name, const Range& range, const std::string& unit) const;
   int integer(const std::string& name, int min, int max) const;
 
@@ -47,8 +47,8 @@ class Arguments {
 
 std::string help_text(const Subcommand& command);
 
-// A bar over the gaits of a sweep on standard error, drawn only when that is a terminal (logs
-// and pipes get the results alone). Callable from the sweep's worker threads.
+/// A bar over the gaits of a sweep on standard error, drawn only when that is a terminal (logs
+/// and pipes get the results alone). Callable from the sweep's worker threads.
 class ProgressBar {
  public:
   explicit ProgressBar(std::string label = "");

@@ -13,7 +13,7 @@
 
 namespace bopbop::cli {
 
-// Exit statuses (docs/api.md, "The command line").
+/// Exit statuses (docs/api.md, "The command line").
 constexpr int kExitOk = 0;          // done
 constexpr int kExitFailure = 1;     // the tools or the disk failed (`bopbop figures`: gnuplot missing, a file unwritable)
 constexpr int kExitUsage = 2;       // bad arguments: a one-line reason naming the flag or field and its range
@@ -25,7 +25,7 @@ struct SubcommandEntry {
   std::function<int(const Arguments&)> run;
 };
 
-// Every subcommand, in the order --help lists them.
+/// Every subcommand, in the order --help lists them.
 const std::vector<SubcommandEntry>& subcommands();
 SubcommandEntry solve_subcommand();
 SubcommandEntry sweep_subcommand();
@@ -33,22 +33,22 @@ SubcommandEntry walk_subcommand();
 SubcommandEntry figures_subcommand();
 SubcommandEntry serve_subcommand();
 
-// Flags more than one subcommand takes.
+/// Flags more than one subcommand takes.
 extern const Flag kModelsFlag, kZmpFlag, kRateFlag, kOutFlag;
 extern const std::string kPeriodHelp, kLengthHelp;  // "step period, seconds (0.5 to 1.2)", ...
-// "what (from to to)", from the engine's own range, so that --help never disagrees with it.
+/// "what (from to to)", from the engine's own range, so that --help never disagrees with it.
 std::string ranged(const std::string& what, const Range& range);
 
-// The robot of the --models flag, or a UsageError saying what is wrong with that folder.
+/// The robot of the --models flag, or a UsageError saying what is wrong with that folder.
 Robot load_robot_flag(const Arguments& args);
 
-// The gait of --period, --length and --zmp: the paper's reference gait with the given fields
-// replaced (a flag that is a swept range is left to the caller). Not validated: solve_gait does
-// it, with the engine's messages. UsageError for a --zmp file that cannot be read or is not a
-// schedule.
+/// The gait of --period, --length and --zmp: the paper's reference gait with the given fields
+/// replaced (a flag that is a swept range is left to the caller). Not validated: solve_gait does
+/// it, with the engine's messages. UsageError for a --zmp file that cannot be read or is not a
+/// schedule.
 GaitParameters gait_from_flags(const Arguments& args, bool period_is_range = false, bool length_is_range = false);
 
-// Standard output, or the --out file (UsageError when it cannot be written).
+/// Standard output, or the --out file (UsageError when it cannot be written).
 class Output {
  public:
   explicit Output(const Arguments& args);

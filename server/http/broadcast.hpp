@@ -12,14 +12,14 @@
 
 namespace bopbop::http {
 
-// A message serialised once and shared by every client it goes to. State frames may be
-// dropped for a slow client (a newer one supersedes them); other messages may not.
+/// A message serialised once and shared by every client it goes to. State frames may be
+/// dropped for a slow client (a newer one supersedes them); other messages may not.
 struct OutgoingMessage {
   std::shared_ptr<const std::string> text;
   bool droppable = false;
 };
 
-// A client of the stream, as the registry sees it (the WebSocket session).
+/// A client of the stream, as the registry sees it (the WebSocket session).
 class MessageSink {
  public:
   virtual ~MessageSink() = default;

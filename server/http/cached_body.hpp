@@ -17,13 +17,13 @@ namespace bopbop::http {
 
 class CachedBody {
  public:
-  // `make` returns the JSON body; it runs through `off_loop` (a worker thread), at most once at a
-  // time, and again only after it threw.
+  /// `make` returns the JSON body; it runs through `off_loop` (a worker thread), at most once at a
+  /// time, and again only after it threw.
   CachedBody(std::function<std::string()> make, std::function<void(std::function<void()>)> off_loop);
 
-  // Answers through `respond` exactly once: now when the body is made, else once it is. 200 with
-  // the body, or 304 when `if_none_match` (the request's If-None-Match) names its ETag. When
-  // `make` threw, an ApiError's answer, or a 500 that names `request` (the error goes to the log).
+  /// Answers through `respond` exactly once: now when the body is made, else once it is. 200 with
+  /// the body, or 304 when `if_none_match` (the request's If-None-Match) names its ETag. When
+  /// `make` threw, an ApiError's answer, or a 500 that names `request` (the error goes to the log).
   void respond(Responder respond, const std::string& if_none_match, const RequestLine& request);
 
  private:

@@ -19,7 +19,7 @@ class ConnectionSlot {
   }
 
  private:
-  // Shared so that a slot outliving the listener (a session ending late) still counts down safely.
+  /// Shared so that a slot outliving the listener (a session ending late) still counts down safely.
   std::shared_ptr<std::atomic<int>> open_;
 };
 

@@ -26,14 +26,14 @@ namespace beast_http = beast::http;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
-// A WebSocket endpoint: its path, the registry its clients join, and the first message each gets.
+/// A WebSocket endpoint: its path, the registry its clients join, and the first message each gets.
 struct StreamEndpoint {
   std::string path;
   Broadcast& broadcast;
   std::shared_ptr<const std::string> hello;
 };
 
-// What every session shares, owned by `bopbop serve`.
+/// What every session shares, owned by `bopbop serve`.
 struct SessionShared {
   const Site& site;
   std::vector<StreamEndpoint> streams;
@@ -65,7 +65,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   ConnectionSlot slot_;
   std::optional<beast_http::request_parser<beast_http::string_body>> parser_;
   std::optional<beast_http::response<beast_http::string_body>> response_;  // the one being written
-  // The request being answered, for the access log and the answer's framing.
+  /// The request being answered, for the access log and the answer's framing.
   std::string method_, target_;
   unsigned long id_ = 0;
   unsigned version_ = 11;

@@ -12,7 +12,7 @@ namespace bopbop::http {
 
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  // Binds and listens at once (boost::system::system_error when the address is taken).
+  /// Binds and listens at once (boost::system::system_error when the address is taken).
   Listener(net::io_context& ioc, const tcp::endpoint& endpoint, SessionShared& shared, ConnectionLimit& connections);
   tcp::endpoint local_endpoint() const { return acceptor_.local_endpoint(); }
   void run();
@@ -21,7 +21,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
  private:
   void do_accept();
   void on_accept(beast::error_code ec, tcp::socket socket);
-  // A connection past the cap, kept only until the client has read its 503.
+  /// A connection past the cap, kept only until the client has read its 503.
   struct Refused {
     explicit Refused(tcp::socket&& socket) : stream(std::move(socket)) {}
     beast::tcp_stream stream;

@@ -12,7 +12,7 @@
 
 namespace bopbop::http {
 
-// What the log says of a request: its id and its request line.
+/// What the log says of a request: its id and its request line.
 struct RequestLine {
   unsigned long id = 0;
   std::string method, path;
@@ -39,16 +39,16 @@ struct ApiResponse {
   std::vector<std::pair<std::string, std::string>> headers;  // besides Content-Type and Content-Length
 };
 
-// Called exactly once with the answer, from any thread (a solve answers from a worker).
+/// Called exactly once with the answer, from any thread (a solve answers from a worker).
 using Responder = std::function<void(ApiResponse)>;
 
-// A refused request (api.md "Errors"): the status, a code, a message naming the field and the
-// accepted range, and the field itself when there is one.
+/// A refused request (api.md "Errors"): the status, a code, a message naming the field and the
+/// accepted range, and the field itself when there is one.
 class ApiError : public std::runtime_error {
  public:
   ApiError(int status, std::string code, const std::string& message, std::string field = "")
       : std::runtime_error(message), status_(status), code_(std::move(code)), field_(std::move(field)) {}
-  // A refusal the client may try again after a while (429, 503): sent as Retry-After.
+  /// A refusal the client may try again after a while (429, 503): sent as Retry-After.
   static ApiError busy(int status, std::string code, const std::string& message, int retry_after_seconds) {
     ApiError error(status, std::move(code), message);
     error.retry_after_ = retry_after_seconds;
@@ -65,16 +65,16 @@ class ApiError : public std::runtime_error {
   int retry_after_ = 0;
 };
 
-// The body as a JSON object; null when empty and allowed to be. Throws ApiError: 400 for a
-// missing or malformed body, 415 for one not sent as application/json.
+/// The body as a JSON object; null when empty and allowed to be. Throws ApiError: 400 for a
+/// missing or malformed body, 415 for one not sent as application/json.
 nlohmann::json json_body(const ApiRequest& request, bool required);
 
 ApiResponse json_response(int status, const nlohmann::json& body);
 ApiResponse error_response(const ApiError& error);
 
-// The answer to an error that is not the client's (a handler's bug, a full disk): 500 with the
-// request's id to quote, and the error's text only on standard error with the request line, since
-// it may tell a client what it should not know (paths, internals).
+/// The answer to an error that is not the client's (a handler's bug, a full disk): 500 with the
+/// request's id to quote, and the error's text only on standard error with the request line, since
+/// it may tell a client what it should not know (paths, internals).
 ApiResponse internal_error_response(const RequestLine& request, const std::string& what);
 
 }  // namespace bopbop::http

@@ -15,15 +15,15 @@
 
 namespace bopbop::http {
 
-// Answers a request through the responder exactly once, now or later from another thread; never throws.
+/// Answers a request through the responder exactly once, now or later from another thread; never throws.
 using RequestHandler = std::function<void(const ApiRequest&, Responder)>;
 
 class Site {
  public:
-  // `api` takes the paths /api and /api/...; `stream_paths` are the WebSocket endpoints.
+  /// `api` takes the paths /api and /api/...; `stream_paths` are the WebSocket endpoints.
   Site(const AccessPolicy& access, const StaticFiles& web, RequestHandler api, std::vector<std::string> stream_paths);
 
-  // A new request's id: 1, 2, ... in the order the sessions read them (the access log's numbers).
+  /// A new request's id: 1, 2, ... in the order the sessions read them (the access log's numbers).
   unsigned long next_request_id() const { return ++requests_; }
   unsigned long requests() const { return requests_.load(); }  // requests read since the start
 

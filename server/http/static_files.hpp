@@ -13,7 +13,7 @@ class StaticFiles {
  public:
   explicit StaticFiles(const std::filesystem::path& root);  // the root must exist
 
-  // GET or HEAD of `path` (still percent-encoded): the file, or a JSON error (400, 404, 405).
+  /// GET or HEAD of `path` (still percent-encoded): the file, or a JSON error (400, 404, 405).
   ApiResponse serve(const std::string& method, const std::string& path) const;
 
  private:
@@ -22,7 +22,7 @@ class StaticFiles {
   std::filesystem::path root_;  // canonical
 };
 
-// "text/html; charset=utf-8" and so on, by extension; application/octet-stream otherwise.
+/// "text/html; charset=utf-8" and so on, by extension; application/octet-stream otherwise.
 const char* mime_type(const std::filesystem::path& file);
 
 }  // namespace bopbop::http

@@ -44,7 +44,7 @@ class WebSocketSession : public MessageSink, public std::enable_shared_from_this
   const TransportLimits& limits_;
   std::shared_ptr<const std::string> hello_;
   ConnectionSlot slot_;
-  // On the strand only:
+  /// On the strand only:
   std::deque<OutgoingMessage> queue_;  // front() is being written while writing_
   bool writing_ = false, joined_ = false, closing_ = false;
 };

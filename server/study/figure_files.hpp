@@ -19,18 +19,18 @@ struct FigureFiles {
   std::vector<std::string> scripts;  // figure_N.gp
 };
 
-// Writes the data files and the scripts into the existing folder `dir`; std::runtime_error when
-// a file cannot be written.
+/// Writes the data files and the scripts into the existing folder `dir`; std::runtime_error when
+/// a file cannot be written.
 FigureFiles write_figure_files(const FigureStudy& study, const std::vector<Claim>& claims, const Model& model,
                                const std::string& dir);
 
-// The content of figures.json: every figure's panels and series ready to draw (values in the
-// units their labels name), the claims, the reference gait with its ZMP table, and the grid
-// points without a gait. What GET /api/figures returns (routes.cpp), for the web analysis view.
+/// The content of figures.json: every figure's panels and series ready to draw (values in the
+/// units their labels name), the claims, the reference gait with its ZMP table, and the grid
+/// points without a gait. What GET /api/figures returns (routes.cpp), for the web analysis view.
 nlohmann::json figures_json(const FigureStudy& study, const std::vector<Claim>& claims, const Model& model);
 
-// Runs gnuplot on each script inside `dir`, at most `jobs` at once (0: every core), and returns
-// the images written. std::runtime_error when gnuplot is missing or a script fails.
+/// Runs gnuplot on each script inside `dir`, at most `jobs` at once (0: every core), and returns
+/// the images written. std::runtime_error when gnuplot is missing or a script fails.
 std::vector<std::string> draw_figures(const std::string& dir, const std::vector<std::string>& scripts, int jobs);
 
 }  // namespace bopbop::study

@@ -12,8 +12,8 @@
 
 namespace bopbop::study {
 
-// What to sweep. The pen values are solved too (merged into the grids) so that every path drawn
-// is also a point of the curves.
+/// What to sweep. The pen values are solved too (merged into the grids) so that every path drawn
+/// is also a point of the curves.
 struct FigureSettings {
   std::vector<double> periods;      // s, at the reference step length (Figures 4 and 5)
   std::vector<double> lengths;      // m, at the reference step period (Figures 6 and 7)
@@ -22,12 +22,12 @@ struct FigureSettings {
   int threads = 0;                  // 0: every core
   std::function<void(int done, int total)> progress;  // from the sweep's workers, any thread
 };
-// Periods 0.5 to 1.2 s by 0.025 s; lengths 0.05 to 0.34 m by 0.01 m, and 0.204 m.
+/// Periods 0.5 to 1.2 s by 0.025 s; lengths 0.05 to 0.34 m by 0.01 m, and 0.204 m.
 FigureSettings paper_figure_settings();
 
-// The pen at the top of the trunk at one sample of two consecutive steps, on the horizontal
-// plane of the walking frame: x forward from the first support foot's sole centre, y from the
-// walking line midway between the feet (+ to the robot's left).
+/// The pen at the top of the trunk at one sample of two consecutive steps, on the horizontal
+/// plane of the walking frame: x forward from the first support foot's sole centre, y from the
+/// walking line midway between the feet (+ to the robot's left).
 struct PenPoint {
   double phase = 0;           // 0 to 2: the step (0 or 1) plus t / T
   double x = 0, y = 0;        // m
@@ -38,7 +38,7 @@ struct PenPath {
   std::vector<PenPoint> points;  // the solved step (right foot support), then its mirror image on the left foot
 };
 
-// A solved gait of a sweep: its summary and the part of its energy the trunk's balance takes.
+/// A solved gait of a sweep: its summary and the part of its energy the trunk's balance takes.
 struct StudyPoint {
   GaitParameters gait;
   Summary summary;
@@ -58,12 +58,12 @@ struct FigureStudy {
 
 FigureStudy compute_figure_study(const Robot& robot, const FigureSettings& settings);
 
-// Figure 7's turnover in the paper: power falls past this step length, where the mean trunk
-// inclination is 45 degrees.
+/// Figure 7's turnover in the paper: power falls past this step length, where the mean trunk
+/// inclination is 45 degrees.
 constexpr double kPaperTurnoverLength = 0.270;  // m
 constexpr double kPaperTurnoverInclination = 45.0 * M_PI / 180.0;  // rad
 
-// What one claim of section 4 comes to in BopBop.
+/// What one claim of section 4 comes to in BopBop.
 enum class Verdict { holds, partly, not_reproduced };
 const char* verdict_name(Verdict verdict);  // "holds", "partly", "not reproduced"
 
@@ -73,7 +73,7 @@ struct Claim {
   std::string bopbop;  // what BopBop gives, with its numbers
   Verdict verdict = Verdict::holds;
 };
-// One claim per sentence of section 4, in the paper's order.
+/// One claim per sentence of section 4, in the paper's order.
 std::vector<Claim> read_claims(const FigureStudy& study);
 
 }  // namespace bopbop::study

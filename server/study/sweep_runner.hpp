@@ -28,10 +28,10 @@ struct SweepOptions {
   const std::atomic<bool>* cancel = nullptr;          // stops between points when set
 };
 
-// The grid of a sweep: `values` of one parameter ("step_period" or "step_length") over a base gait.
+/// The grid of a sweep: `values` of one parameter ("step_period" or "step_length") over a base gait.
 std::vector<GaitParameters> sweep_grid(const GaitParameters& base, const std::string& parameter,
                                        const std::vector<double>& values);
-// A:B:STEP inclusive of B (within a thousandth of STEP); throws ParameterError naming `field`.
+/// A:B:STEP inclusive of B (within a thousandth of STEP); throws ParameterError naming `field`.
 std::vector<double> range_values(const std::string& field, double from, double to, double step,
                                  std::size_t max_points);
 
