@@ -76,7 +76,7 @@ std::string number(double v) {
   return out.str();
 }
 
-// ---- Reading the human gait file ------------------------------------------------------------------
+// ---- Reading the human gait file ----------------------------------------------------------------
 
 [[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
   throw ModelError(path + ":" + std::to_string(line) + ": " + what);
@@ -188,7 +188,7 @@ HumanGait load_human_gait(const std::string& csv_path) {
 
 namespace {
 
-// ---- Human paths on BopBop's legs (method step 1) -------------------------------------------------
+// ---- Human paths on BopBop's legs (method step 1) -----------------------------------------------
 
 // y(p) on the polyline (x, y); x strictly increasing and x.front() <= p <= x.back().
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double p) {
@@ -234,7 +234,7 @@ HumanPaths human_paths(const HumanGait& gait, double thigh, double shank) {
   return human;
 }
 
-// ---- Constrained least-squares polynomials (method step 2) -------------------------------------------
+// ---- Constrained least-squares polynomials (method step 2) --------------------------------------
 
 // d^order/ds^order of (1, s, s^2, ..., s^kDegree).
 Row derivative_row(int order, double s) {
@@ -344,7 +344,7 @@ UnitShapes fit_unit_shapes(const HumanPaths& h, const std::string& source) {
   return shapes;
 }
 
-// ---- BopBop's paths (method steps 3 and 4) --------------------------------------------------------------
+// ---- BopBop's paths (method steps 3 and 4) ------------------------------------------------------
 
 PhasePolynomial scaled(const Coefficients& unit, double scale, double offset) {
   PhasePolynomial p;
@@ -391,7 +391,7 @@ double hip_height_offset(const PhasePolynomial& hip_x, const PhasePolynomial& ri
   return h;
 }
 
-// ---- Inverse kinematics of one leg (method step 5) ---------------------------------------------------------
+// ---- Inverse kinematics of one leg (method step 5) ----------------------------------------------
 
 // Absolute pitches of a leg's thigh and shank, and their first and second time derivatives.
 struct LegPitches {
@@ -443,7 +443,7 @@ PathPoint minus(const PathPoint& p, const PathPoint& q) {
   return {p.x - q.x, p.z - q.z, p.xd - q.xd, p.zd - q.zd, p.xdd - q.xdd, p.zdd - q.zdd};
 }
 
-// ---- Argument checks --------------------------------------------------------------------------------------
+// ---- Argument checks ----------------------------------------------------------------------------
 
 void check_geometry(const LegGeometry& g) {
   if (!(g.thigh > 0.0 && g.shank > 0.0 && std::isfinite(g.thigh) && std::isfinite(g.shank)))

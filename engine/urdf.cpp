@@ -44,7 +44,7 @@ std::string number(double value) {
   return text.str();
 }
 
-// ---------------------------------------------------------------- stage 1: the file's text
+// ---- stage 1: the file's text -------------------------------------------------------------------
 
 std::string read_text(const std::string& path) {
   std::error_code error;
@@ -59,7 +59,7 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-// ------------------------------------------------ stage 2: well-formed XML, the joints it names
+// ---- stage 2: well-formed XML, the joints it names ----------------------------------------------
 
 // TinyXML (urdfdom's own parser) gives the line and column that urdfdom's message lacks, and the
 // joint names let a URDF that urdfdom refuses (a removed joint leaves two roots) still be told
@@ -122,7 +122,7 @@ std::string missing_joints(const std::set<std::string>& present) {
   return "missing joint(s) " + join(missing, ", ") + "; BopBop needs " + join(needed, ", ");
 }
 
-// ------------------------------------------------------------------- stage 3: urdfdom's model
+// ---- stage 3: urdfdom's model -------------------------------------------------------------------
 
 // urdfdom reports through console_bridge: collect its messages for the ModelError instead.
 class UrdfdomLog final : public console_bridge::OutputHandler {
@@ -162,7 +162,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path, const std::str
   throw ModelError(what);
 }
 
-// ------------------------------------------------------- stage 4: is it BopBop? (all problems)
+// ---- stage 4: is it BopBop? (all problems) ------------------------------------------------------
 
 const urdf::Joint* find_joint(const urdf::ModelInterface& urdf, int actuated) {
   return urdf.getJoint(name_of(actuated)).get();
@@ -315,7 +315,7 @@ void check_structure(const std::string& path, const std::string& text,
   if (!problems.empty()) throw ModelError(path + ": " + join(problems, "; "));
 }
 
-// ------------------------------------------------------ stage 5: links and joints as Model's
+// ---- stage 5: links and joints as Model's -------------------------------------------------------
 
 Vec3 to_vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
@@ -418,7 +418,7 @@ Model assemble(const urdf::ModelInterface& urdf, const std::string& text) {
   return model;
 }
 
-// ------------------------------------------------- stage 6: the legs are mirror images (y -> -y)
+// ---- stage 6: the legs are mirror images (y -> -y) ----------------------------------------------
 
 Vec3 mirrored(const Vec3& v) { return {v.x(), -v.y(), v.z()}; }
 
@@ -463,7 +463,7 @@ LegGeometry leg_geometry(const Model& model) {
   return leg;
 }
 
-// -------------------------------------------------- stage 7: the support-rooted trees (2.1.2)
+// ---- stage 7: the support-rooted trees (2.1.2) --------------------------------------------------
 
 // The 8 actuated joints in tree order (dofs 2 to 9): the support leg from the foot up, the
 // waist, the swing leg from the hip down.
