@@ -9,52 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-// The method. Human joint angles cannot be copied onto BopBop: its segments have other proportions, its
-// foot stays flat and its weight moves from foot to foot instantly, so copied angles would slide the
-// support foot, leave the swing foot in the air at the end of the step and hyperextend the knee (the data
-// have -4 degrees at heel strike). Instead the human data give the SHAPE of two paths in the support-foot
-// frame, and BopBop's own inverse kinematics turns them into joint angles:
-//
-//  1. Human paths on BopBop's legs. Planar forward kinematics of the measured thigh and shank pitches with
-//     BopBop's thigh and shank lengths gives, over human single support (the other toe-off, phase c, to
-//     c + (1 - i), i = this toe-off: by left-right symmetry the other leg's swing lasts as long as this
-//     one's), the hip seen from the stance ankle; and, over this leg's swing (i to 1), the swing ankle
-//     seen from the hip, added to the hip at the same fraction u of the window: the swing ankle seen from
-//     the stance ankle. Both windows are resampled at uniform u (linear interpolation).
-//  2. Unit shapes: degree-8 polynomials in u, each the least-squares fit to its normalised human curve
-//     among the polynomials that meet its end conditions exactly (a constrained least-squares fit):
-//       pelvis advance   xi:   hip x, 0 -> 1;                xi(1) - xi(0) = 1, equal slope and curvature at
-//                              the ends (the next step starts where and as this one ends);
-//       pelvis rise      eta:  hip height minus the straight line joining its end values (the one part
-//                              that cannot chain), over its range: equal value, slope and curvature at the ends;
-//       swing advance    beta: swing ankle x, 0 -> 1, zero slope and curvature at both ends;
-//       swing lift       zeta: swing ankle height above its heel-strike height, zero value, slope and
-//                              curvature at both ends, then scaled to a unit peak. The human ankle starts
-//                              high (the heel is already up at toe-off), which a flat foot cannot copy: the
-//                              fit keeps the human timing (peak at s = 0.30, low approach to landing).
-//  3. BopBop's paths, s = t / T:
-//       hip   x = -L/2 + L xi(s),   z = h + A eta(s),   A = A_h (L / X_h)^2;
-//       sole  x = -L + 2 L beta(s), z = c zeta(s),      c = 0.05 (thigh + shank).
-//     x(0) = -L/2 puts the pelvis midway between the sole centres at both ends; on BopBop's legs the human
-//     hip's single-support excursion (X_h = 0.257 m) is centred 4.0 cm ahead of the stance ankle, and
-//     BopBop's sole centre is 3.8 cm ahead of its ankle, so centring on the sole centres is the human
-//     choice (it also keeps the mean centre of mass over the sole centre, where the ZMP schedule is). The
-//     vertical amplitude follows the sagitta of the arc the hip rides over the stance foot, which grows as
-//     the chord squared: A_h = 2.1 cm at X_h on BopBop's legs. The peak clearance c (2.5 cm on the 1 m
-//     body) equals the human toe's peak swing clearance in these data; the sole is flat, so heel and toe
-//     share it, and a higher lift would take the flat-footed swing ankle past -0.8 rad on the longest steps.
-//     The swing foot stays flat: its end pitch and pitch rate must be zero anyway, the human foot's
-//     pitching in swing comes from the toe-off and heel-strike rolls of double support, which BopBop does
-//     not have, and a flat sole's clearance is that of every point of it (LegGeometry knows no sole size).
-//  4. The hip height offset h: as high as the legs reach with the straighter knee of the two never below
-//     0.15 rad at any phase. The most extended leg is the trailing one just after lift-off (its foot starts
-//     from rest while the hip moves on); near the straight-leg singularity joint accelerations grow as
-//     1 / sin(knee), and 0.15 rad instead of kKneeMin = 0.05 rad halves them there at the cost of 1 mm of
-//     height (the reach varies as the cosine of the knee angle).
-//  5. Inverse kinematics of each leg (below), the support ankle at ankle_from_sole, the swing ankle at the
-//     swing sole + ankle_from_sole (flat foot). The paths are polynomials, so the angles are C-infinity
-//     within a step; end conditions on value, slope and curvature make q, qd and also qdd continuous
-//     across steps once the legs swap roles.
+// The method (docs/physics.md, "Prescribed leg kinematics q0"): the human thigh and shank pitches
+// give the shapes of the hip and swing-ankle paths (step 1), fitted by constrained degree-8
+// polynomials (step 2), scaled to BopBop's step (step 3) and hip height (step 4), then turned into
+// joint angles by each leg's inverse kinematics (step 5).
 namespace bopbop {
 namespace {
 
