@@ -19,6 +19,7 @@
 
 namespace bopbop {
 
+/// The sampling rates of the Director's three modules (Hz), and the ranges it accepts for them.
 struct DirectorRates {
   double display = 60.0;   // Hz, frames (the Drawer)
   double motion = 1000.0;  // Hz, forward-dynamics steps (the Motion Coordinator)
@@ -26,17 +27,17 @@ struct DirectorRates {
   static constexpr Range kDisplay{1.0, 1000.0}, kMotion = OnlineSettings::kRate, kWorld{1.0, 10000.0};  // Hz
 };
 
-/// The speed factors the Director paces its loop with (simulated time over wall time).
+/// The speed factors the Director paces its loop with (simulated time over wall time, no unit).
 constexpr Range kSpeedFactor{0.1, 4.0};
 
-// A link's world pose in a frame: position (m) and orientation as a unit quaternion (w, x, y, z).
+/// A link's world pose in a frame: position (m) and orientation as a unit quaternion (w, x, y, z).
 struct LinkPose {
-  std::array<double, 3> position{};
-  std::array<double, 4> orientation{{1.0, 0.0, 0.0, 0.0}};
+  std::array<double, 3> position{};                         // m, world frame
+  std::array<double, 4> orientation{{1.0, 0.0, 0.0, 0.0}};  // unit quaternion (w, x, y, z)
 };
 
-// One state frame (api.md, WebSocket): everything a viewer draws, no kinematics left to do.
-// World frame: x forward, y left, z up; the walk starts with the right foot's sole centre at the origin.
+/// One state frame (api.md, WebSocket): everything a viewer draws, no kinematics left to do.
+/// World frame: x forward, y left, z up; the walk starts with the right foot's sole centre at the origin.
 struct Frame {
   long index = 0;              // frames produced since the start (or the last reset)
   double time = 0.0;           // s, simulation time
@@ -52,24 +53,27 @@ struct Frame {
   bool paused = false;
 };
 
-// Commands of the mailbox (the Writer's texts). Pause and reset are urgent: they overtake the
-// normal ones waiting in the mailbox.
+/// Commands of the mailbox (the Writer's texts). Pause and reset are urgent: they overtake the
+/// normal ones waiting in the mailbox. Director::post() checks the fields its kind uses.
 struct Command {
+  /// What the command does; set_gait, speed and push use the fields below.
   enum Kind { set_gait, pause, resume, reset, speed, push } kind = pause;
   std::shared_ptr<const Solution> gait;  // set_gait: an already solved gait (solve off the loop)
-  double speed_factor = 1.0;             // speed: 0.1 to 4
+  double speed_factor = 1.0;             // speed: 0.1 to 4 (no unit)
   std::array<double, 3> force{};         // push: N, world frame, on the trunk's mass centre
   double duration = 0.0;                 // push: s
+  /// True for pause and reset.
   bool urgent() const { return kind == pause || kind == reset; }
 };
 
+/// The Producer's figures for one module (the Drawer, the Motion Coordinator or BopBop World).
 struct ModuleStats {
-  double cpu_seconds = 0.0;  // thread CPU time spent in the module's cycles
-  long cycles = 0;
+  double cpu_seconds = 0.0;  // s, thread CPU time spent in the module's cycles
+  long cycles = 0;           // since the start
   double watch = 0.0;        // s, the module's internal watch
 };
 
-// The Producer's figures, readable at any time from any thread.
+/// The Producer's figures, readable at any time from any thread (Director::stats()).
 struct ProducerStats {
   ModuleStats drawer, motion, world;
   long ticks = 0;
@@ -79,14 +83,15 @@ struct ProducerStats {
   long commands = 0;
 };
 
+/// The walk's state, readable at any time from any thread (Director::status()).
 struct SimStatus {
   bool paused = false;
-  double speed = 1.0;
-  long step = 0;
-  Side support = Side::right;
-  bool tipping = false;
+  double speed = 1.0;                      // the speed factor in force (no unit)
+  long step = 0;                           // step index since the start
+  Side support = Side::right;              // support foot of the current step
+  bool tipping = false;                    // the walk has stopped
   std::string tipping_reason;              // why the walk stopped (ZMP off the sole, foot struck the ground...)
-  double time = 0.0;
+  double time = 0.0;                       // s, simulation time
   std::shared_ptr<const Solution> gait;    // the gait being walked
   std::shared_ptr<const Solution> next;    // waiting for the next step boundary, if any
 };
@@ -94,32 +99,41 @@ struct SimStatus {
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.
 constexpr std::size_t kMailboxCapacity = 1024;
 
+/// The paper's Director (section 3): the loop that paces the Drawer, the Motion Coordinator and
+/// BopBop World, and takes the Writer's commands from its mailbox.
 class Director {
  public:
-  // Starts walking `gait` (solved) from its initial state, right foot on the ground at the origin.
-  // `robot` must outlive the Director. ParameterError for a rate out of range ("display" 1 to
-  // 1000 Hz, "motion" 200 to 20000 Hz, "world" 1 to 10000 Hz) or a gait it cannot walk ("gait").
+  /// Starts walking `gait` (solved) from its initial state, right foot on the ground at the origin.
+  /// `robot` must outlive the Director.
+  /// @throws ParameterError naming "display", "motion" or "world" when that rate is outside 1 to
+  ///   1000 Hz, 200 to 20000 Hz or 1 to 10000 Hz, or "gait" for a gait it cannot walk (Nominal).
   Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {});
   ~Director();
 
-  // From any thread. Checks ranges (speed 0.1 to 4, push force and duration bounds): throws
-  // ParameterError naming the field before anything is posted ("speed", "force", "duration",
-  // "gait"), MailboxFull when the mailbox is full. Each tick takes every urgent command, then
-  // the oldest normal one (paper 3.2: "executes a command from the list of ready-to-execute
-  // commands").
+  /// From any thread. Each tick takes every urgent command, then the oldest normal one (paper
+  /// 3.2: "executes a command from the list of ready-to-execute commands").
+  /// @throws ParameterError naming the field, before anything is posted: "speed" outside 0.1 to
+  ///   4, "force" above kMaxPushForce (N, the force's norm), "duration" not in (0, kMaxPushDuration]
+  ///   s, "gait" for a set_gait whose gait cannot be walked (Nominal).
+  /// @throws MailboxFull when the mailbox holds kMailboxCapacity commands.
   void post(Command command);
 
-  // One display tick: take the mailbox, advance the Drawer's watch by 1/display, run the motion
-  // and the world until their watches catch up, and return the frame. Deterministic: no clock.
+  /// One display tick: take the mailbox, advance the Drawer's watch by 1/display, run the motion
+  /// and the world until their watches catch up, and return the frame. Deterministic: no clock.
+  /// The loop thread only. Throws no engine error (post() has checked the commands).
   const Frame& tick();
 
-  // Real-time loop until `stop` is set: tick(), hand the frame to `on_frame`, then sleep to the
-  // tick's deadline (wall clock, scaled by the speed factor); a late tick counts an overrun and
-  // the schedule moves on instead of stretching silently.
+  /// Real-time loop until `stop` is set: tick(), hand the frame to `on_frame`, then sleep to the
+  /// tick's deadline (wall clock, scaled by the speed factor); a late tick counts an overrun and
+  /// the schedule moves on instead of stretching silently. What `on_frame` throws propagates.
   void run(const std::atomic<bool>& stop, const std::function<void(const Frame&)>& on_frame);
 
-  SimStatus status() const;      // any thread
-  ProducerStats stats() const;   // any thread
+  /// A snapshot of the walk's state, refreshed at each tick; any thread.
+  SimStatus status() const;
+  /// A snapshot of the Producer's figures, refreshed at each tick (overruns as run() counts
+  /// them); any thread.
+  ProducerStats stats() const;
+  /// The rates given at construction (Hz).
   const DirectorRates& rates() const;
 
  private:

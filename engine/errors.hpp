@@ -11,14 +11,17 @@ namespace bopbop {
 /// A closed interval of accepted values [min, max], in the unit of the quantity it bounds.
 struct Range {
   double min, max;
+  /// True when min <= v <= max (false for NaN).
   bool contains(double v) const { return v >= min && v <= max; }
 };
 
 /// A refused parameter: names the field (as in the JSON, or the flag) and says the accepted range.
 class ParameterError : public std::invalid_argument {
  public:
+  /// `message` is the whole sentence a user reads; `field` is what it refuses.
   ParameterError(std::string field, const std::string& message)
       : std::invalid_argument(message), field_(std::move(field)) {}
+  /// The refused field: "step_period", "zmp_schedule[2].x", "speed"... ("" for a whole body).
   const std::string& field() const { return field_; }
 
  private:
@@ -53,7 +56,8 @@ std::string range_text(const Range& range, std::string_view unit);
 double check_range(const std::string& field, double value, const Range& range, std::string_view unit);
 
 /// The whole of `text` as a finite number ("0.75", "-1e-3", " 2" is refused): nullopt for an
-/// empty text, trailing characters, inf, nan, or a value past a double's range.
+/// empty text, trailing characters, inf, nan, or a value past a double's range. Throws nothing
+/// of its own: the caller words the refusal.
 std::optional<double> parse_number(std::string_view text);
 
 }  // namespace bopbop

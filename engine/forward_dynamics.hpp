@@ -15,21 +15,25 @@
 
 namespace bopbop {
 
+/// One value per actuated joint, in the actuated order (dim kActuated = 8).
 using VecA = Eigen::Matrix<double, kActuated, 1>;
+/// kActuated x kActuated, rows and columns in the actuated order.
 using MatA = Eigen::Matrix<double, kActuated, kActuated>;
 
-// A force on the mass centre of one body of the tree (a push on the trunk): N, support-foot frame.
+/// A force on the mass centre of one body of the tree (a push on the trunk): N, support-foot frame.
 struct ExternalForce {
   int body = -1;  // tree body, -1 for none
-  Vec3 force = Vec3::Zero();
+  Vec3 force = Vec3::Zero();  // N, support-foot frame
 };
 
-// Everything one evaluation writes (no allocation: fixed sizes only).
+/// Everything one evaluation writes (no allocation: fixed sizes only). Support-foot frame;
+/// wrenches [n_O (N m); f (N)] about its origin.
 struct ForwardDynamicsData {
   TreeKinematics kin;                 // stages 1 to 3 at (q, q̇, q̈ = 0)
   std::array<Vec6, kDof> axis;        // s_j = [e_j; Z_j x e_j], the joint's unit motion
+  /// A subtree's spatial inertia, about the support-frame origin.
   struct Composite {
-    double mass = 0.0;
+    double mass = 0.0;           // kg
     Vec3 moment = Vec3::Zero();  // first moment of mass about the origin (kg m)
     Mat3 K = Mat3::Zero();       // rotational inertia about the origin (kg m^2)
   };
@@ -37,32 +41,38 @@ struct ForwardDynamicsData {
   std::array<Vec6, kDof> bias;        // wrench the subtree of j needs at q̈ = 0: gravity and
                                       //   velocity terms, less the push
   std::array<Vec6, kDof> column;      // composite_j s_j: the subtree's wrench per unit q̈_j (actuated j)
-  VecN h;                             // equation 7's h (with the push: h - J^T f), all 10 rows
-  MatA H_aa;                          // equation 7's H, actuated block (actuated order): the
+  VecN h;                             // N m, equation 7's h (with the push: h - J^T f), all 10 rows
+  MatA H_aa;                          // kg m^2, equation 7's H, actuated block (actuated order): the
                                       //   pseudo-joints are held, their columns never used
   MatA L;                             // its Cholesky factor, H_aa = L L^T (lower triangle)
   VecA inverse_diagonal;              // 1 / L_ii
   Vec6 floor_wrench;                  // what the floor exerts on the robot, [n_O; f]
 };
 
-// The actuated block of a tree vector: entry j is v[tree.dof_of[j]] (actuated order).
+/// The actuated block of a tree vector: entry j is v[tree.dof_of[j]] (actuated order).
+/// \param[in] v A tree vector (dim kDof, tree order), in any unit. Throws nothing.
 VecA actuated(const SupportTree& tree, const VecN& v);
 
-// The part of an evaluation that does not depend on P: frames, H, h and the Cholesky factor of the
-// actuated block H_aa, at q and q̇ over the whole tree (pseudo-joints at their locked angles,
-// rates 0) with the push. False when H_aa is not positive definite (a non-finite state).
+/// The part of an evaluation that does not depend on P: frames, H, h and the Cholesky factor of the
+/// actuated block H_aa, at q and q̇ over the whole tree (pseudo-joints at their locked angles,
+/// rates 0) with the push.
+/// \param[in] q, qd Tree angles and rates (dim kDof, tree order; rad, rad/s).
+/// Returns false when H_aa is not positive definite (a non-finite state); throws nothing.
 bool held_foot_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const ExternalForce& push,
                         ForwardDynamicsData& d);
 
-// Then q̈ (tree order; 0 on the pseudo-joints) from H_aa q̈_a = P - h_a, P the actuated torques
-// (N m, actuated order). False when q̈ is not finite.
+/// Then q̈ (dim kDof, tree order, rad/s^2; 0 on the pseudo-joints) from H_aa q̈_a = P - h_a, P
+/// the actuated torques (N m, actuated order), after held_foot_dynamics() returned true on `d`.
+/// Returns false when q̈ is not finite; throws nothing.
 bool held_foot_accelerations(const SupportTree& tree, const VecA& P, const ForwardDynamicsData& d, VecN& qdd);
 
-// What the floor exerts on the robot at that q̈: the whole robot's need, [n_O; f] =
-// bias_root + sum_j column_j q̈_j (what the pseudo-joints' rows of equation 1 hold, in full).
+/// What the floor exerts on the robot at that q̈ (dim kDof, tree order, rad/s^2): the whole
+/// robot's need, [n_O (N m); f (N)] in the support-foot frame = bias_root + sum_j column_j q̈_j
+/// (what the pseudo-joints' rows of equation 1 hold, in full). Throws nothing.
 Vec6 floor_wrench(const ForwardDynamicsData& d, const VecN& qdd);
 
-// All three (d.floor_wrench filled).
+/// All three (d.floor_wrench filled): q̈ (dim kDof, tree order, rad/s^2) from the actuated
+/// torques P (N m) at (q, q̇). Returns false as the first two do; throws nothing.
 bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P,
                       const ExternalForce& push, VecN& qdd, ForwardDynamicsData& d);
 

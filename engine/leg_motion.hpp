@@ -28,8 +28,9 @@
 
 namespace bopbop {
 
-// One measured gait cycle of one human leg: absolute sagittal pitch of the thigh and shank against the
-// phase of the cycle (0 = this leg's heel strike, 1 = its next one), in BopBop's convention (above).
+/// One measured gait cycle of one human leg: absolute sagittal pitch of the thigh and shank against the
+/// phase of the cycle (0 = this leg's heel strike, 1 = its next one), in BopBop's convention (above).
+/// The three vectors have one entry per sample, the same number.
 struct HumanGait {
   std::string source;               // the file it was read from
   std::vector<double> phase;        // strictly increasing, from 0 to 1
@@ -39,59 +40,74 @@ struct HumanGait {
   double ipsilateral_toe_off = 0.0;    // phase at which this foot leaves the ground (its swing starts)
 };
 
-// Reads a derived 101-point cycle (models/human_gait/derived_*_leg_cycle_101pts.csv): '#' comment lines,
-// one of which states "ipsilateral toe-off at X %; contralateral toe-off at Y %", then a header row and
-// comma-separated rows; the columns used are pct_gait_cycle, thigh_angle_from_vertical_deg and
-// shank_angle_from_vertical_deg (degrees). Throws std::runtime_error naming the file and line on bad content.
+/// Reads a derived 101-point cycle (models/human_gait/derived_*_leg_cycle_101pts.csv): '#' comment lines,
+/// one of which states "ipsilateral toe-off at X %; contralateral toe-off at Y %", then a header row and
+/// comma-separated rows; the columns used are pct_gait_cycle (%), thigh_angle_from_vertical_deg and
+/// shank_angle_from_vertical_deg (degrees); the result is in phase (0 to 1) and rad.
+/// @throws ModelError naming the file (and the line, where there is one) when it cannot be opened,
+///   has no header row or a missing column, a row with the wrong field count or a field that is not
+///   a number, phases not increasing from 0 to 100 %, no events line, or toe-offs out of order.
 HumanGait load_human_gait(const std::string& csv_path);
 
-// Support ankle, support knee, support hip, swing hip, swing knee, swing ankle: URDF angles (rad), their
-// rates (rad/s) and accelerations (rad/s^2).
+/// Support ankle, support knee, support hip, swing hip, swing knee, swing ankle: URDF angles (rad), their
+/// rates (rad/s) and accelerations (rad/s^2).
 struct LegJoints {
-  Eigen::Matrix<double, 6, 1> q, qd, qdd;
+  Eigen::Matrix<double, 6, 1> q, qd, qdd;  // rad, rad/s, rad/s^2; indexed by leg_joint
 };
-namespace leg_joint {  // indices into LegJoints' vectors (TreeDof already owns the bare names)
+/// Indices into LegJoints' vectors (TreeDof already owns the bare names).
+namespace leg_joint {
 enum : int { support_ankle, support_knee, support_hip, swing_hip, swing_knee, swing_ankle };
 }
 
-// A point of a sagittal path in the support-foot frame: m, m/s, m/s^2.
+/// A point of a sagittal path in the support-foot frame: m, m/s, m/s^2.
 struct PathPoint {
   double x = 0.0, z = 0.0, xd = 0.0, zd = 0.0, xdd = 0.0, zdd = 0.0;
 };
 
-// A polynomial in the phase s, c[0] + c[1] s + ... + c[kDegree] s^kDegree.
+/// A polynomial in the phase s, c[0] + c[1] s + ... + c[kDegree] s^kDegree (coefficients in the
+/// unit of the value: m for LegMotion's paths).
 struct PhasePolynomial {
-  static constexpr int kDegree = 8;
+  static constexpr int kDegree = 8;  // of every leg path
   std::array<double, kDegree + 1> c{};
 };
 
-// The prescribed leg motion of one step for a given body, gait data, step length and period. Immutable;
-// evaluation allocates nothing. Construction fits the human-shaped paths and checks the joint limits.
+/// The prescribed leg motion of one step for a given body, gait data, step length and period. Immutable;
+/// evaluation allocates nothing. Construction fits the human-shaped paths and checks the joint limits.
 class LegMotion {
  public:
-  // Throws std::invalid_argument naming the field and its accepted range when step_length (m) or
-  // step_period (s) is out of range, or naming what fails when the geometry or gait cannot give a motion
-  // within the joint limits.
+  /// \param[in] step_length L (m); step_period T (s).
+  /// @throws ModelError when `geometry` has a non-positive or non-finite thigh or shank, or
+  ///   non-finite offsets, or `gait` is unusable (unequal or non-increasing samples, a phase not
+  ///   from 0 to 1, toe-offs out of order, a hip and swing ankle that do not move forward or a hip
+  ///   that does not rise and fall, or a swing sole path that touches the ground).
+  /// @throws ParameterError naming "step_length" outside [min_step_length, max_step_length] (m),
+  ///   or one the legs cannot reach or that takes a joint past its limit, and "step_period"
+  ///   outside [kMinPeriod, kMaxPeriod] (s).
   LegMotion(const LegGeometry& geometry, const HumanGait& gait, double step_length, double step_period);
 
-  void at(double t, LegJoints& out) const;  // 0 <= t <= T (outside, the polynomials extrapolate)
-  PathPoint pelvis(double t) const;         // pelvis origin (the hip-line centre for BopBop), sagittal
-  PathPoint swing_sole(double t) const;     // swing sole centre
+  /// The six joints at time t (s), 0 <= t <= T (outside, the polynomials extrapolate). Throws nothing.
+  void at(double t, LegJoints& out) const;
+  /// The pelvis origin (the hip-line centre for BopBop) at t (s), sagittal, support-foot frame.
+  PathPoint pelvis(double t) const;
+  /// The swing sole centre at t (s), sagittal, support-foot frame.
+  PathPoint swing_sole(double t) const;
+  /// L (m).
   double step_length() const { return length_; }
+  /// T (s).
   double step_period() const { return period_; }
 
-  // Supported ranges. Step lengths scale with the leg, l = thigh + shank: [0.04 l, 0.815 l], which is
-  // 0.0196 m to 0.400 m for the shipped 1 m body. At 0.815 l the flat-footed ankles reach -0.78 rad
-  // (support ankle late in the step, swing ankle at lift-off), 0.02 rad inside their limit; below 0.04 l
-  // the robot marks time (and energy per metre loses its meaning).
+  /// Supported ranges (m). Step lengths scale with the leg, l = thigh + shank: [0.04 l, 0.815 l], which is
+  /// 0.0196 m to 0.400 m for the shipped 1 m body. At 0.815 l the flat-footed ankles reach -0.78 rad
+  /// (support ankle late in the step, swing ankle at lift-off), 0.02 rad inside their limit; below 0.04 l
+  /// the robot marks time (and energy per metre loses its meaning). Throw nothing.
   static double min_step_length(const LegGeometry& geometry);
   static double max_step_length(const LegGeometry& geometry);
-  // Step periods (s). The paths have the same shape for every T, only the rates scale (qd ~ 1/T,
-  // qdd ~ 1/T^2), so these bound the dynamics rather than the geometry: at 0.815 l and 0.3 s (1.33 m/s on
-  // the 1 m body) the pelvis falls at up to 0.97 g mid-step and is thrown up at 6 g at the transfer.
+  /// Step periods (s). The paths have the same shape for every T, only the rates scale (qd ~ 1/T,
+  /// qdd ~ 1/T^2), so these bound the dynamics rather than the geometry: at 0.815 l and 0.3 s (1.33 m/s on
+  /// the 1 m body) the pelvis falls at up to 0.97 g mid-step and is thrown up at 6 g at the transfer.
   static constexpr double kMinPeriod = 0.3, kMaxPeriod = 2.0;
 
-  // The joint limits the motion is checked against at construction (rad).
+  /// The joint limits the motion is checked against at construction (rad).
   static constexpr double kHipLimit = 1.2;                 // |hip| <= 1.2
   static constexpr double kKneeMin = 0.05, kKneeMax = 2.3;  // flexion, kept off the straight-leg singularity
   static constexpr double kAnkleLimit = 0.8;               // |ankle| <= 0.8

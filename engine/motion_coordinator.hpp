@@ -19,79 +19,115 @@
 #include <vector>
 
 namespace bopbop {
-// The tracking feedback: P_fb = H_aa(q) (w^2 e + 2 zeta w ė), e = q_ref - q. The inertia weighting
-// gives every joint error the same closed loop, ë + 2 zeta w ė + w^2 e = 0 near the nominal,
-// whatever the joint's inertia; on the nominal e = ė = 0 and the correction is exactly zero.
+/// The tracking feedback: P_fb = H_aa(q) (w^2 e + 2 zeta w ė), e = q_ref - q. The inertia weighting
+/// gives every joint error the same closed loop, ë + 2 zeta w ė + w^2 e = 0 near the nominal,
+/// whatever the joint's inertia; on the nominal e = ė = 0 and the correction is exactly zero.
 struct TrackingGains {
   double frequency = 10.0;  // Hz, w = 2 pi frequency
   double damping = 1.0;    // zeta: critically damped
 };
 
+/// How the Motion Coordinator integrates and what it feeds back.
 struct OnlineSettings {
   double rate = 1000.0;  // Hz: motion steps per simulated second (fixed-step RK4, h = 1 / rate)
   bool feedback = true;  // false: open loop, the solved torques alone
   TrackingGains gains;
-  static constexpr Range kRate{200.0, 20000.0};
+  static constexpr Range kRate{200.0, 20000.0};  // Hz, accepted rates
 };
 
-// Limits of a push on the trunk (the Director refuses others).
+/// Limits of a push on the trunk (the Director refuses others): the force's norm (N)...
 constexpr double kMaxPushForce = 1000.0;    // N
+/// ... and its duration (s).
 constexpr double kMaxPushDuration = 5.0;    // s
 
-// How far a landing may miss the ground and still be taken as a foot put down flat (m, rad).
+/// How far a landing may miss the ground and still be taken as a foot put down flat (m, rad).
 constexpr double kLandingHeight = 0.005, kLandingTilt = 0.05;
 
-// Each link's world pose at a step boundary, from the old support tree and from the new one:
-// continuity of the walk is that these agree.
+/// Each link's world pose at a step boundary, from the old support tree and from the new one:
+/// continuity of the walk is that these agree.
 struct Boundary {
   double time = -1.0;  // s, -1 before the first boundary
   std::vector<Pose> before, after;  // one per Model::links entry
 };
 
+/// The paper's Motion Coordinator (online stage): forward dynamics of the walk, one motion cycle
+/// at a time, step after step. `model` and `world` must outlive it.
 class MotionCoordinator {
  public:
-  // Walks `gait` from its solved initial state, right foot flat with its sole centre at the world
-  // origin. ParameterError for a bad rate or gait.
+  /// Walks `gait` from its solved initial state, right foot flat with its sole centre at the world
+  /// origin.
+  /// @throws ParameterError naming "motion_rate" when settings.rate is outside kRate (200 to
+  ///   20000 Hz), or "gait" for a gait Nominal refuses.
+  /// @throws std::logic_error when a Model link is carried by no tree body (a broken Model).
   MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
                     OnlineSettings settings = {});
 
-  // One motion cycle: 1 / rate of simulated time (sub-stepped at ZMP breakpoints, the step
-  // boundary and the end of a push), then the sample: torques, ZMP, and the tipping checks.
-  // After a fall the time still advances and the robot stays where it fell.
+  /// One motion cycle: 1 / rate of simulated time (sub-stepped at ZMP breakpoints, the step
+  /// boundary and the end of a push), then the sample: torques, ZMP, and the tipping checks.
+  /// After a fall the time still advances and the robot stays where it fell. Throws nothing of
+  /// its own: a failure is a fall, with its reason().
   void cycle();
 
-  void set_gait(std::shared_ptr<const Solution> gait);  // taken at the next step boundary
-  void push(const Vec3& force, double duration);         // N (world frame) on the trunk's mass centre, s
-  void reset();                                          // the start of the current gait, at the origin
-  void stop(const std::string& reason);                  // the walk ends (BopBop World: a stumble)
+  /// Walks `gait` from the next step boundary on.
+  /// @throws ParameterError naming "gait" for a gait Nominal refuses (nothing changes then).
+  void set_gait(std::shared_ptr<const Solution> gait);
+  /// Pushes the trunk's mass centre with `force` (N, world frame) for `duration` (s) from now;
+  /// unchecked here (the Director checks the limits). Throws nothing.
+  void push(const Vec3& force, double duration);
+  /// Back to the start of the current gait, at the origin, time 0.
+  void reset();
+  /// The walk ends with `reason` (BopBop World: a stumble); no-op after a fall.
+  void stop(const std::string& reason);
 
+  /// Motion cycles since the start (or the last reset).
   long cycles() const { return cycles_; }
-  double time() const { return time_; }                  // s since the start
+  /// s since the start.
+  double time() const { return time_; }
+  /// s since the current step began.
   double step_time() const { return time_ - step_start_; }
+  /// Steps completed since the start.
   long step() const { return step_; }
+  /// The current support foot.
   Side support() const { return support_; }
+  /// True once the walk has stopped.
   bool fallen() const { return fallen_; }
-  const std::string& reason() const { return reason_; }  // why it fell
+  /// Why it fell ("" while walking).
+  const std::string& reason() const { return reason_; }
+  /// The gait being walked.
   const std::shared_ptr<const Solution>& gait() const { return gait_->solution(); }
+  /// The gait waiting for the next step boundary, or null.
   std::shared_ptr<const Solution> next_gait() const { return next_ ? next_->solution() : nullptr; }
+  /// The settings given at construction.
   const OnlineSettings& settings() const { return settings_; }
 
-  // The last sample (state at time()).
+  /// The last sample (state at time()): joint angles (rad) and rates (rad/s), actuated order.
   const VecA& q() const { return q_; }
+  /// See q(): rad/s.
   const VecA& qd() const { return qd_; }
-  const VecA& torque() const { return torque_; }      // applied, N m
-  const VecA& feedback() const { return feedback_; }  // its feedback part, N m
-  Vec2 zmp() const { return zmp_; }                   // support-foot frame, m
+  /// The applied torques (N m), actuated order.
+  const VecA& torque() const { return torque_; }
+  /// Their feedback part (N m), actuated order.
+  const VecA& feedback() const { return feedback_; }
+  /// The ZMP from the floor's wrench, support-foot frame (m).
+  Vec2 zmp() const { return zmp_; }
+  /// The ZMP in the world frame (m), on the support sole's plane.
   Vec3 zmp_world() const { return origin_ + Vec3(zmp_.x(), zmp_.y(), 0.0); }
-  const Vec6& floor_wrench() const { return floor_wrench_; }  // on the robot, [n_O; f] in the support frame
+  /// What the floor exerts on the robot, [n_O (N m); f (N)] in the support-foot frame.
+  const Vec6& floor_wrench() const { return floor_wrench_; }
+  /// The whole robot's centre of mass, world frame (m).
   Vec3 com_world() const;
-  const Vec3& support_origin() const { return origin_; }  // world position of the support sole centre
-  const Vec2& floor_angles() const { return floor_; }     // the held foot's roll and pitch (rad)
-  NominalPoint reference() const;                         // what the feedback tracks now
+  /// World position of the support sole centre (m): the support-foot frame's origin.
+  const Vec3& support_origin() const { return origin_; }
+  /// The held foot's roll and pitch (rad): the pseudo-joints' locked angles.
+  const Vec2& floor_angles() const { return floor_; }
+  /// What the feedback tracks now (rad, rad/s, N m; actuated order).
+  NominalPoint reference() const;
 
-  // World pose of every Model link (out resized once), and of the sole's corners of either foot.
+  /// World pose (m) of every Model link, in Model::links order (out resized once).
   void world_poses(std::vector<Pose>& out) const;
+  /// The four bottom corners of foot `foot`'s sole, world frame (m).
   SoleCorners sole_corners(Side foot) const;
+  /// The link poses at the last step boundary (time -1 before the first).
   const Boundary& last_boundary() const { return boundary_; }
 
  private:

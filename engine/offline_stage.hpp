@@ -6,27 +6,35 @@
 
 namespace bopbop {
 
-// Everything a solve needs that comes from files: the body and the human gait data.
+/// Everything a solve needs that comes from files: the body and the human gait data.
 struct Robot {
   Model model;
   HumanGait human;
 };
-// From models_dir/bopbop.urdf and models_dir/human_gait/ (ModelError, std::runtime_error).
+/// From models_dir/bopbop.urdf and models_dir/human_gait/derived_right_leg_cycle_101pts.csv.
+/// @throws ModelError for either file, as load_model() and load_human_gait() say.
 Robot load_robot(const std::string& models_dir);
 
+/// How solve_gait() samples its result and where it starts.
 struct SolveOptions {
   double rate = 250.0;                  // Hz, samples per second of the output
   const Solution* warm_start = nullptr; // a neighbouring solved gait to start Newton from
   ShootingSettings shooting;
-  static constexpr Range kRate{10.0, 5000.0};
+  static constexpr Range kRate{10.0, 5000.0};  // Hz, accepted rates
 };
 
-// Validates (ParameterError), solves the periodic gait (InfeasibleGait) and samples it.
+/// Validates, solves the periodic gait and samples it at options.rate, t = 0 to T inclusive.
+/// `model` and `human` as load_robot() gives them.
+/// @throws ParameterError for a gait validate() refuses, "rate" outside kRate (Hz), or a step the
+///   leg motion cannot make on this body (LegMotion: "step_length").
+/// @throws ModelError when the body or the human gait cannot give a leg motion (LegMotion).
+/// @throws InfeasibleGait when no periodic gait is found, or the trunk leaves its joint limits.
 Solution solve_gait(const Model& model, const HumanGait& human, const GaitParameters& gait,
                     const SolveOptions& options = {});
 
-// The summary of physics.md "Outputs of a solved gait" from the samples (convergence fields and
-// solve time are the caller's).
+/// The power, energy and pen fields of the summary of physics.md "Outputs of a solved gait", from
+/// the samples (at least one); the others (convergence, trunk, ZMP deviation, evaluations, solve
+/// time) are the caller's and left as they are. Throws nothing.
 void summarize(const Samples& samples, const GaitParameters& gait, Summary& summary);
 
 }  // namespace bopbop

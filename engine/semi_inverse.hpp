@@ -11,38 +11,46 @@
 
 namespace bopbop {
 
-// The tree bodies moved by the compensating joints and by nothing else downstream of them:
-// [waist pitch, swing hip) in the tree order (the swing leg hangs from the pelvis, not the trunk).
+/// The tree bodies moved by the compensating joints and by nothing else downstream of them:
+/// [waist pitch, swing hip) in the tree order (the swing leg hangs from the pelvis, not the trunk).
 constexpr std::pair<int, int> kCompensatingBodies = {tree_waist_pitch, swing_hip};
 
-// A waist angle past this (rad) is a trunk lying on its side: the step has failed.
+/// A waist angle past this (rad) is a trunk lying on its side: the step has failed.
 constexpr double kFallen = 1.5;
 
-// Tree dofs of the prescribed leg joints, in the order of LegJoints.
+/// Tree dofs of the prescribed leg joints, in the order of LegJoints.
 constexpr std::array<int, 6> kPrescribed = {support_ankle, support_knee, support_hip,
                                             swing_hip,     swing_knee,   swing_ankle};
 
-// The trunk's second-order system q̈x = f(t, qx, q̇x) over one step, for the integrator. The
-// ZMP follows the schedule, piecewise constant: the integrator is handed breakpoints() and never
-// evaluates a piece across its ends. Holds its own workspace: evaluating it allocates nothing.
+/// The trunk's second-order system q̈x = f(t, qx, q̇x) over one step, for the integrator. The
+/// ZMP follows the schedule, piecewise constant: the integrator is handed breakpoints() and never
+/// evaluates a piece across its ends. Holds its own workspace: evaluating it allocates nothing.
+/// qx = (waist pitch, waist roll) in rad, q̇x in rad/s, q̈x in rad/s^2, t in s.
 class TrunkSystem {
  public:
+  /// `tree` and `legs` must outlive it; `schedule` must be validated (1 to kMaxSegments
+  /// segments: it is not checked here). Throws nothing.
   TrunkSystem(const SupportTree& tree, const LegMotion& legs, const ZmpSchedule& schedule);
 
-  // Times (s) where the ZMP jumps, strictly inside (0, T).
+  /// Times (s) where the ZMP jumps, strictly inside (0, T): breakpoint_count() of them.
   const double* breakpoints() const { return breakpoint_.data(); }
+  /// The schedule's segments less one.
   int breakpoint_count() const { return segments_ - 1; }
-  // The scheduled ZMP at t, in the support-foot frame; segment i holds for t < breakpoint i.
+  /// The scheduled ZMP at t (s), in the support-foot frame (m); segment i holds for t < breakpoint i.
   const Vec3& zmp_at(double t) const;
 
-  // q̈x from equation 10. False, with failure() saying where, when Phi is singular.
+  /// q̈x from equation 10. False, with failure() saying why and where, when a waist angle has
+  /// reached kFallen (or is NaN) or Phi is singular; throws nothing of its own.
   bool operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qxdd);
 
-  // The whole tree's q, q̇, q̈ at t: prescribed legs, still pseudo-joints, and the trunk's.
+  /// The whole tree's q, q̇, q̈ at t (dim kDof, tree order; rad, rad/s, rad/s^2): prescribed legs,
+  /// still pseudo-joints, and the trunk's. Throws nothing.
   void tree_state(double t, const Vec2& qx, const Vec2& qxd, const Vec2& qxdd, VecN& q, VecN& qd, VecN& qdd) const;
 
+  /// Why the last failed evaluation failed.
   const std::string& failure() const { return failure_; }
-  long evaluations() const { return evaluations_; }  // calls so far: the cost of a solve
+  /// Calls so far: the cost of a solve.
+  long evaluations() const { return evaluations_; }
 
  private:
   const SupportTree& tree_;

@@ -9,19 +9,26 @@
 
 namespace bopbop {
 
-using JointValues = std::array<double, kActuated>;  // one value per actuated joint, actuated order
+/// One value per actuated joint, actuated order (dim kActuated = 8).
+using JointValues = std::array<double, kActuated>;
+/// The trunk state z = [waist pitch, waist roll, their rates] (rad, rad/s).
 using Vec4 = Eigen::Matrix<double, 4, 1>;
+/// A 4 x 4 matrix on trunk states, such as the sensitivity d z(T) / d z(0).
 using Mat4 = Eigen::Matrix<double, 4, 4>;
 
+/// A solved step's samples at constant intervals, one entry per sample in every vector;
+/// positions in the support-foot frame.
 struct Samples {
   std::vector<double> t;                     // s, 0 to T inclusive
   std::vector<JointValues> q, qd, qdd;       // rad, rad/s, rad/s^2
   std::vector<JointValues> torque, power;    // N m, W (p_i = P_i q̇_i)
   std::vector<std::array<double, 2>> zmp;    // m, recomputed from the motion (Newton-Euler floor wrench)
   std::vector<std::array<double, 3>> com, pen;  // m
+  /// The number of samples.
   std::size_t size() const { return t.size(); }
 };
 
+/// The figures of physics.md "Outputs of a solved gait".
 struct Summary {
   bool converged = false;
   int iterations = 0;       // Newton iterations, all phases (multiple shooting, then the paper's eq. 11-14)
@@ -43,6 +50,7 @@ struct Summary {
   double solve_time = 0.0;              // s, wall time of the solve
 };
 
+/// A solved gait: its parameters, its summary, its samples, and what a warm start needs.
 struct Solution {
   GaitParameters gait;
   Summary summary;

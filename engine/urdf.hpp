@@ -8,14 +8,20 @@
 
 namespace bopbop {
 
-// The URDF must hold the 8 joints of kActuatedNames (revolute, in BopBop's topology: pelvis
-// root, waist pitch then roll to the trunk, hip-knee-ankle on each side), a massless link
-// "pen" fixed to the trunk, a box collision on each foot (the sole, the same on both feet up to
-// mirroring), mirror-image legs, no negative mass, no joint whose lower limit is above its upper
-// one, and a line "bopbop-body: ..." stating the body it is scaled to.
-// Throws ModelError otherwise.
+/// The URDF must hold the 8 joints of kActuatedNames (revolute, in BopBop's topology: pelvis
+/// root, waist pitch then roll to the trunk, hip-knee-ankle on each side), a massless link
+/// "pen" fixed to the trunk, a box collision on each foot (the sole, the same on both feet up to
+/// mirroring), mirror-image legs, no negative mass, no joint whose lower limit is above its upper
+/// one, and a line "bopbop-body: ..." stating the body it is scaled to. Lengths in m, masses in
+/// kg, angles in rad, as URDF has them.
+/// @throws ModelError, starting with the path, when the file cannot be read, is not well-formed
+///   XML, has a loop of joints, is not a URDF urdfdom accepts, or breaks any of the above (every
+///   problem named).
+/// @throws std::logic_error if the support-rooted trees cannot be walked after those checks passed
+///   (an internal invariant).
 Model load_model(const std::string& urdf_path);
-// The same from the URDF's text; `source` (a path, say) starts every ModelError message.
+/// The same from the URDF's text; `source` (a path, say) starts every ModelError message.
+/// @throws ModelError, std::logic_error as load_model() (reading aside).
 Model model_from_urdf(const std::string& text, const std::string& source);
 
 }  // namespace bopbop
