@@ -426,7 +426,8 @@ void check_gait(const HumanGait& gait) {
 
 const char* const kJointNames[6] = {"support ankle", "support knee", "support hip", "swing hip", "swing knee", "swing ankle"};
 
-// Every joint inside its limit at every checked phase, or std::invalid_argument naming the first that is not.
+// Every joint inside its limit at every checked phase, or ParameterError ("step_length") naming the first
+// that is not.
 void check_joint_limits(const LegMotion& motion) {
   const double low[6] = {-LegMotion::kAnkleLimit, LegMotion::kKneeMin, -LegMotion::kHipLimit,
                          -LegMotion::kHipLimit, LegMotion::kKneeMin, -LegMotion::kAnkleLimit};
