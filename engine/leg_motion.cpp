@@ -9,52 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
-// The method. Human joint angles cannot be copied onto BopBop: its segments have other proportions, its
-// foot stays flat and its weight moves from foot to foot instantly, so copied angles would slide the
-// support foot, leave the swing foot in the air at the end of the step and hyperextend the knee (the data
-// have -4 degrees at heel strike). Instead the human data give the SHAPE of two paths in the support-foot
-// frame, and BopBop's own inverse kinematics turns them into joint angles:
-//
-//  1. Human paths on BopBop's legs. Planar forward kinematics of the measured thigh and shank pitches with
-//     BopBop's thigh and shank lengths gives, over human single support (the other toe-off, phase c, to
-//     c + (1 - i), i = this toe-off: by left-right symmetry the other leg's swing lasts as long as this
-//     one's), the hip seen from the stance ankle; and, over this leg's swing (i to 1), the swing ankle
-//     seen from the hip, added to the hip at the same fraction u of the window: the swing ankle seen from
-//     the stance ankle. Both windows are resampled at uniform u (linear interpolation).
-//  2. Unit shapes: degree-8 polynomials in u, each the least-squares fit to its normalised human curve
-//     among the polynomials that meet its end conditions exactly (a constrained least-squares fit):
-//       pelvis advance   xi:   hip x, 0 -> 1;                xi(1) - xi(0) = 1, equal slope and curvature at
-//                              the ends (the next step starts where and as this one ends);
-//       pelvis rise      eta:  hip height minus the straight line joining its end values (the one part
-//                              that cannot chain), over its range: equal value, slope and curvature at the ends;
-//       swing advance    beta: swing ankle x, 0 -> 1, zero slope and curvature at both ends;
-//       swing lift       zeta: swing ankle height above its heel-strike height, zero value, slope and
-//                              curvature at both ends, then scaled to a unit peak. The human ankle starts
-//                              high (the heel is already up at toe-off), which a flat foot cannot copy: the
-//                              fit keeps the human timing (peak at s = 0.30, low approach to landing).
-//  3. BopBop's paths, s = t / T:
-//       hip   x = -L/2 + L xi(s),   z = h + A eta(s),   A = A_h (L / X_h)^2;
-//       sole  x = -L + 2 L beta(s), z = c zeta(s),      c = 0.05 (thigh + shank).
-//     x(0) = -L/2 puts the pelvis midway between the sole centres at both ends; on BopBop's legs the human
-//     hip's single-support excursion (X_h = 0.257 m) is centred 4.0 cm ahead of the stance ankle, and
-//     BopBop's sole centre is 3.8 cm ahead of its ankle, so centring on the sole centres is the human
-//     choice (it also keeps the mean centre of mass over the sole centre, where the ZMP schedule is). The
-//     vertical amplitude follows the sagitta of the arc the hip rides over the stance foot, which grows as
-//     the chord squared: A_h = 2.1 cm at X_h on BopBop's legs. The peak clearance c (2.5 cm on the 1 m
-//     body) equals the human toe's peak swing clearance in these data; the sole is flat, so heel and toe
-//     share it, and a higher lift would take the flat-footed swing ankle past -0.8 rad on the longest steps.
-//     The swing foot stays flat: its end pitch and pitch rate must be zero anyway, the human foot's
-//     pitching in swing comes from the toe-off and heel-strike rolls of double support, which BopBop does
-//     not have, and a flat sole's clearance is that of every point of it (LegGeometry knows no sole size).
-//  4. The hip height offset h: as high as the legs reach with the straighter knee of the two never below
-//     0.15 rad at any phase. The most extended leg is the trailing one just after lift-off (its foot starts
-//     from rest while the hip moves on); near the straight-leg singularity joint accelerations grow as
-//     1 / sin(knee), and 0.15 rad instead of kKneeMin = 0.05 rad halves them there at the cost of 1 mm of
-//     height (the reach varies as the cosine of the knee angle).
-//  5. Inverse kinematics of each leg (below), the support ankle at ankle_from_sole, the swing ankle at the
-//     swing sole + ankle_from_sole (flat foot). The paths are polynomials, so the angles are C-infinity
-//     within a step; end conditions on value, slope and curvature make q, qd and also qdd continuous
-//     across steps once the legs swap roles.
+// The method (docs/physics.md, "Prescribed leg kinematics q0"): the human thigh and shank pitches
+// give the shapes of the hip and swing-ankle paths (step 1), fitted by constrained degree-8
+// polynomials (step 2), scaled to BopBop's step (step 3) and hip height (step 4), then turned into
+// joint angles by each leg's inverse kinematics (step 5).
 namespace bopbop {
 namespace {
 
@@ -76,7 +34,7 @@ std::string number(double v) {
   return out.str();
 }
 
-// ---- Reading the human gait file ------------------------------------------------------------------
+// ---- Reading the human gait file ----------------------------------------------------------------
 
 [[noreturn]] void fail_at(const std::string& path, int line, const std::string& what) {
   throw ModelError(path + ":" + std::to_string(line) + ": " + what);
@@ -188,7 +146,7 @@ HumanGait load_human_gait(const std::string& csv_path) {
 
 namespace {
 
-// ---- Human paths on BopBop's legs (method step 1) -------------------------------------------------
+// ---- Human paths on BopBop's legs (method step 1) -----------------------------------------------
 
 // y(p) on the polyline (x, y); x strictly increasing and x.front() <= p <= x.back().
 double interpolate(const std::vector<double>& x, const std::vector<double>& y, double p) {
@@ -234,7 +192,7 @@ HumanPaths human_paths(const HumanGait& gait, double thigh, double shank) {
   return human;
 }
 
-// ---- Constrained least-squares polynomials (method step 2) -------------------------------------------
+// ---- Constrained least-squares polynomials (method step 2) --------------------------------------
 
 // d^order/ds^order of (1, s, s^2, ..., s^kDegree).
 Row derivative_row(int order, double s) {
@@ -344,7 +302,7 @@ UnitShapes fit_unit_shapes(const HumanPaths& h, const std::string& source) {
   return shapes;
 }
 
-// ---- BopBop's paths (method steps 3 and 4) --------------------------------------------------------------
+// ---- BopBop's paths (method steps 3 and 4) ------------------------------------------------------
 
 PhasePolynomial scaled(const Coefficients& unit, double scale, double offset) {
   PhasePolynomial p;
@@ -391,7 +349,7 @@ double hip_height_offset(const PhasePolynomial& hip_x, const PhasePolynomial& ri
   return h;
 }
 
-// ---- Inverse kinematics of one leg (method step 5) ---------------------------------------------------------
+// ---- Inverse kinematics of one leg (method step 5) ----------------------------------------------
 
 // Absolute pitches of a leg's thigh and shank, and their first and second time derivatives.
 struct LegPitches {
@@ -443,7 +401,7 @@ PathPoint minus(const PathPoint& p, const PathPoint& q) {
   return {p.x - q.x, p.z - q.z, p.xd - q.xd, p.zd - q.zd, p.xdd - q.xdd, p.zdd - q.zdd};
 }
 
-// ---- Argument checks --------------------------------------------------------------------------------------
+// ---- Argument checks ----------------------------------------------------------------------------
 
 void check_geometry(const LegGeometry& g) {
   if (!(g.thigh > 0.0 && g.shank > 0.0 && std::isfinite(g.thigh) && std::isfinite(g.shank)))
@@ -468,7 +426,8 @@ void check_gait(const HumanGait& gait) {
 
 const char* const kJointNames[6] = {"support ankle", "support knee", "support hip", "swing hip", "swing knee", "swing ankle"};
 
-// Every joint inside its limit at every checked phase, or std::invalid_argument naming the first that is not.
+// Every joint inside its limit at every checked phase, or ParameterError ("step_length") naming the first
+// that is not.
 void check_joint_limits(const LegMotion& motion) {
   const double low[6] = {-LegMotion::kAnkleLimit, LegMotion::kKneeMin, -LegMotion::kHipLimit,
                          -LegMotion::kHipLimit, LegMotion::kKneeMin, -LegMotion::kAnkleLimit};
