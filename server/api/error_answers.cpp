@@ -7,7 +7,7 @@ namespace bopbop::api {
 using http::ApiError;
 using http::error_response;
 
-http::ApiResponse answer_for(std::exception_ptr error, const http::RequestLine& request) {
+http::ApiResponse answer_for(const std::exception_ptr& error, const http::RequestLine& request) {
   try {
     std::rethrow_exception(error);
   } catch (const ApiError& e) {

@@ -8,6 +8,6 @@
 
 namespace bopbop::api {
 
-http::ApiResponse answer_for(std::exception_ptr error, const http::RequestLine& request);
+http::ApiResponse answer_for(const std::exception_ptr& error, const http::RequestLine& request);
 
 }  // namespace bopbop::api

@@ -94,7 +94,7 @@ Router::Router(ApiContext& context) : context_(context) {
   context_.openapi_body = openapi_document(routes_).dump();
 }
 
-void Router::handle(const ApiRequest& request, Responder respond) const {
+void Router::handle(const ApiRequest& request, const Responder& respond) const {
   const std::vector<std::string> path = split_path(request.path);
   const std::string method = request.method == "HEAD" ? "GET" : request.method;  // HEAD: the GET without its body
   std::string allowed;

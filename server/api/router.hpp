@@ -31,7 +31,7 @@ class Router {
   explicit Router(ApiContext& context);
 
   /// Answers through `respond` exactly once, now or later from a worker; never throws.
-  void handle(const ApiRequest& request, Responder respond) const;
+  void handle(const ApiRequest& request, const Responder& respond) const;
   const std::vector<Route>& routes() const { return routes_; }
 
  private:

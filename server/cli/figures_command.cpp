@@ -40,7 +40,7 @@ class FiguresProgress {
 // Before any work, so that a bad --out costs nothing.
 std::string output_folder(const Arguments& args) {
   if (!args.has("out")) throw UsageError("--out DIR is required: the folder the figures are written to");
-  const std::string dir = args.text("out");
+  std::string dir = args.text("out");
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error || !std::filesystem::is_directory(dir)) throw UsageError("--out: cannot create folder " + dir);

@@ -103,7 +103,7 @@ struct Server {
                 model_to_json(robot.model).dump(),
                 ""},
         router(context),
-        site(access, web, [this](const ApiRequest& request, Responder respond) { router.handle(request, std::move(respond)); },
+        site(access, web, [this](const ApiRequest& request, Responder respond) { router.handle(request, respond); },
              {"/ws"}),
         shared{site,
                {{"/ws", broadcast,

@@ -106,7 +106,7 @@ fs::path StaticFiles::resolve(const std::string& decoded) const {
   }
   std::error_code ec;
   if (fs::is_directory(file, ec)) file /= "index.html";  // a folder's index, never a listing
-  const fs::path real = fs::canonical(file, ec);
+  fs::path real = fs::canonical(file, ec);
   if (ec || !fs::is_regular_file(real) || !inside(real, root_)) throw not_found(decoded);
   return real;
 }
