@@ -1,6 +1,7 @@
 // Engine benchmarks (issue targets in docs/performance.md):
 //   build/release/bench/bench_engine --benchmark_min_time=0.5
 #include "engine/dynamics.hpp"
+#include "engine/leg_motion.hpp"
 #include "engine/newton_euler.hpp"
 #include "reference_robot.hpp"
 #include "engine/offline_stage.hpp"
@@ -35,6 +36,21 @@ void BM_SemiInverseRhs(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SemiInverseRhs);
+
+// The prescribed leg kinematics at one instant: the six leg joints' angles, rates and accelerations
+// (inverse kinematics of the hip and swing-sole paths), at times spread over the reference step.
+void BM_LegMotionAt(benchmark::State& state) {
+  const GaitParameters gait;
+  const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+  LegJoints j;
+  double t = 0.0;
+  for (auto _ : state) {
+    t = t > 0.7 ? 0.0 : t + 1e-3;
+    legs.at(t, j);
+    benchmark::DoNotOptimize(j.qdd.data());
+  }
+}
+BENCHMARK(BM_LegMotionAt);
 
 void BM_PaperHandh(benchmark::State& state) {
   const SupportTree& tree = robot().model.support_tree(Side::right);

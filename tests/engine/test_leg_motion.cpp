@@ -8,8 +8,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -418,24 +416,6 @@ TEST(HumanGaitFile, MalformedContentIsRefusedWithItsLine) {
   expect_refused(corrupted_copy(10, "pct_gait_cycle,hip_flexion_deg", "bad_header.csv"), ":10:");
   expect_refused(corrupted_copy(3, "# no events here", "no_events.csv"), ": no comment line stating the gait events");
   expect_refused(testing::TempDir() + "does_not_exist.csv", ": cannot open");
-}
-
-// ---- Cost ------------------------------------------------------------------------------------------------------
-
-TEST(LegMotionCost, EvaluationTime) {
-  const LegMotion motion(body(1.0), gait(), 0.204, 0.75);
-  LegJoints j;
-  double sum = 0.0;
-  constexpr int n = 1000000;
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < n; ++k) {
-    motion.at((k % 1000) * 0.00075, j);
-    sum += j.qdd[4];
-  }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() / n;
-  std::printf("LegMotion::at: %.1f ns per evaluation\n", ns);
-  RecordProperty("ns_per_evaluation", std::to_string(ns));
-  EXPECT_TRUE(std::isfinite(sum));
 }
 
 }  // namespace
