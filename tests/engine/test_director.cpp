@@ -17,9 +17,21 @@ namespace {
 
 using test_support::robot;
 
+// The Director's default rates (DirectorRates) drive every test below that does not set its own:
+// 60 Hz frames, 1 kHz motion cycles, 100 Hz world cycles; the reference gait steps every 0.75 s.
+constexpr int kTicksPerSecond = 60;  // display ticks per simulated second, at the default 60 Hz
+constexpr double kFirstFrameTime = 0.017;  // s: ceil(1000 / 60) / 1000, motion cycles per display tick at 60 / 1000 Hz
+// m: no link may move more in one frame; walking, the fastest (the swing foot) moves about 17 mm
+// per frame, so a link jumping at a step boundary or a gait change would exceed it.
+constexpr double kLargestMovePerFrame = 0.05;
+// Forward pushes on the trunk, against docs/online.md "Pushes and tipping": a push of 20 N for
+// 0.1 s at mid-step is recovered, one of 40 N tips the robot over.
+constexpr double kRecoveredPush = 10.0;  // N, for 0.1 s: half the 20 N that is recovered
+constexpr double kTippingPush = 80.0;    // N, for 0.3 s: twice the 40 N that tips, for three times as long
+
 std::shared_ptr<const Solution> solved(GaitParameters gait = {}) {
   SolveOptions options;
-  options.rate = 1000.0;
+  options.rate = DirectorRates{}.motion;  // samples at the motion rate, as `bopbop walk` solves
   return std::make_shared<const Solution>(solve_gait(robot().model, robot().human, gait, options));
 }
 const std::shared_ptr<const Solution>& reference_gait() {
@@ -113,9 +125,9 @@ TEST(Director, RefusesRatesOutOfRangeNamingTheModule) {
 TEST(Director, ATickAllocatesNothing) {
   if (!test::kCanCountMallocs) GTEST_SKIP() << "no malloc counting under this allocator";
   Director d(robot(), reference_gait());
-  for (int k = 0; k < 5; ++k) d.tick();
+  for (int k = 0; k < 5; ++k) d.tick();  // past the first tick's one-off work
   const long before = test::malloc_count();
-  for (int k = 0; k < 300; ++k) d.tick();  // five seconds: six boundaries
+  for (int k = 0; k < 5 * kTicksPerSecond; ++k) d.tick();  // five seconds: six step boundaries of 0.75 s
   EXPECT_EQ(test::malloc_count(), before);
 }
 
@@ -126,7 +138,7 @@ TEST(Director, FramesHoldEverythingAViewerDraws) {
   const Model& model = robot().model;
   const Frame& first = d.tick();
   EXPECT_EQ(first.index, 0);
-  EXPECT_NEAR(first.time, 0.017, 1e-12);  // the first motion cycle at or past 1/60 s
+  EXPECT_NEAR(first.time, kFirstFrameTime, 1e-12);  // the first motion cycle at or past 1/60 s
   EXPECT_EQ(first.step, 0);
   EXPECT_EQ(first.support, Side::right);
   ASSERT_EQ(first.links.size(), model.links.size());
@@ -137,7 +149,8 @@ TEST(Director, FramesHoldEverythingAViewerDraws) {
   EXPECT_LT(sole.norm(), 1e-12);
   Frame previous = first;
   double largest_move = 0.0;
-  for (int k = 0; k < 200; ++k) {
+  constexpr int kFrames = 200;  // after the first; 201 frames end at ceil(201 * 1000 / 60) ms = 3.35 s
+  for (int k = 0; k < kFrames; ++k) {
     const Frame& f = d.tick();
     EXPECT_EQ(f.index, previous.index + 1);
     EXPECT_GT(f.time, previous.time);
@@ -157,9 +170,10 @@ TEST(Director, FramesHoldEverythingAViewerDraws) {
     largest_move = std::max(largest_move, moved(previous, f));
     previous = f;
   }
-  EXPECT_GE(previous.step, 4);  // 200 frames are 3.35 s: four boundaries crossed
-  EXPECT_LT(largest_move, 0.05);  // m per frame: no jump at any of them
-  EXPECT_GT(previous.links[model.pelvis].position[0], 0.6);  // it walked forward
+  EXPECT_GE(previous.step, 4);  // 3.35 s are four boundaries of 0.75 s steps crossed
+  EXPECT_LT(largest_move, kLargestMovePerFrame);  // no jump at any of them
+  // It walked forward: from x = -L / 2 = -0.10 m at L / T = 0.27 m/s for 3.35 s, to about 0.81 m.
+  EXPECT_GT(previous.links[model.pelvis].position[0], 0.6);
 }
 
 TEST(Director, TheSameCommandsGiveTheSameFrames) {
@@ -167,9 +181,12 @@ TEST(Director, TheSameCommandsGiveTheSameFrames) {
   shorter.step_length = 0.18;
   const auto other = solved(shorter);
   Director a(robot(), reference_gait()), b(robot(), reference_gait());
+  // A script of every kind of command at ticks of its own (any ticks would do), over 400 ticks
+  // (6.7 s at 60 Hz); the push is one the walk recovers from, so that the commands after it act on
+  // a walk.
   for (int k = 0; k < 400; ++k) {
     for (Director* d : {&a, &b}) {
-      if (k == 20) d->post(push(8.0, 0.0, 0.1));
+      if (k == 20) d->post(push(8.0, 0.0, 0.1));  // N, below kRecoveredPush
       if (k == 60) d->post(speed(2.0));
       if (k == 90) {
         Command c = make(Command::set_gait);
@@ -207,7 +224,7 @@ TEST(Director, UrgentCommandsOvertakeNormalOnes) {
   d.post(make(Command::reset));
   const Frame& f = d.tick();
   EXPECT_EQ(f.index, 0);          // back to the start...
-  EXPECT_NEAR(f.time, 0.017, 1e-12);
+  EXPECT_NEAR(f.time, kFirstFrameTime, 1e-12);
   EXPECT_EQ(f.speed, 0.5);        // ...and then the speed
 }
 
@@ -221,7 +238,8 @@ TEST(Director, PauseHoldsTheWatchesWhileFramesGoOn) {
     EXPECT_TRUE(f.paused);
     EXPECT_EQ(f.time, t);
   }
-  EXPECT_EQ(d.stats().motion.cycles, static_cast<long>(std::ceil(10 * 1000.0 / 60.0)));
+  const DirectorRates rates;  // the ten ticks before the pause, at the default rates
+  EXPECT_EQ(d.stats().motion.cycles, static_cast<long>(std::ceil(10 * rates.motion / rates.display)));
   d.post(make(Command::resume));
   EXPECT_GT(d.tick().time, t);
 }
@@ -236,6 +254,8 @@ TEST(Director, PostChecksRangesBeforeAnythingIsPosted) {
     }
     return std::string("accepted");
   };
+  // Just outside and at the ends of the accepted ranges: a speed factor of 0.1 to 4 (kSpeedFactor),
+  // a push of at most 1000 N (kMaxPushForce) for more than 0 and at most 5 s (kMaxPushDuration).
   EXPECT_EQ(field_of(speed(0.05)), "speed");
   EXPECT_EQ(field_of(speed(4.5)), "speed");
   EXPECT_EQ(field_of(speed(std::nan(""))), "speed");
@@ -281,16 +301,16 @@ TEST(Director, ANewGaitIsAnnouncedPendingAndTakenAtTheNextBoundary) {
     }
     previous = f;
   }
-  EXPECT_LT(largest_move, 0.05);
+  EXPECT_LT(largest_move, kLargestMovePerFrame);
   EXPECT_FALSE(previous.tipping);
 }
 
 TEST(Director, APushThatTipsIsReportedAndTheWalkStops) {
   Director d(robot(), reference_gait());
-  for (int k = 0; k < 60; ++k) d.tick();
-  d.post(push(80.0, 0.0, 0.3));
+  for (int k = 0; k < kTicksPerSecond; ++k) d.tick();  // one second: a third into the second step
+  d.post(push(kTippingPush, 0.0, 0.3));
   Frame f = d.tick();
-  for (int k = 0; k < 30 && !f.tipping; ++k) f = d.tick();
+  for (int k = 0; k < kTicksPerSecond / 2 && !f.tipping; ++k) f = d.tick();  // within half a second
   ASSERT_TRUE(f.tipping);
   const SimStatus s = d.status();
   EXPECT_TRUE(s.tipping);
@@ -305,10 +325,10 @@ TEST(Director, APushThatTipsIsReportedAndTheWalkStops) {
 
 TEST(Director, ASmallPushIsRecovered) {
   Director d(robot(), reference_gait());
-  for (int k = 0; k < 60; ++k) d.tick();
-  d.post(push(10.0, 0.0, 0.1));
+  for (int k = 0; k < kTicksPerSecond; ++k) d.tick();  // one second: a third into the second step
+  d.post(push(kRecoveredPush, 0.0, 0.1));
   Frame f = d.tick();
-  while (f.step < 6 && !f.tipping) f = d.tick();
+  while (f.step < 6 && !f.tipping) f = d.tick();  // four steps after the push's
   EXPECT_FALSE(f.tipping);
 }
 
@@ -316,9 +336,10 @@ TEST(Director, ASmallPushIsRecovered) {
 
 TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
   DirectorRates rates;
-  rates.display = 50.0;
+  rates.display = 50.0;  // Hz: a tick is 0.02 s of simulated time
+  constexpr double kSpeed = 4.0;  // the fastest factor (kSpeedFactor): 0.005 s of wall time per tick
   Director d(robot(), reference_gait(), rates);
-  d.post(speed(4.0));
+  d.post(speed(kSpeed));
   std::atomic<bool> stop{false};
   long frames = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -327,28 +348,32 @@ TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
   stop = true;
   loop.join();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double expected = wall * rates.display * 4.0;  // 200 ticks per second of wall time
+  const double expected = wall * rates.display * kSpeed;  // 200 ticks per second of wall time
   EXPECT_GT(frames, 0.6 * expected);
   EXPECT_LT(frames, 1.1 * expected + 2);
-  EXPECT_NEAR(d.status().time, 0.02 * static_cast<double>(frames), 0.02);  // simulated time per tick is fixed
+  // Simulated time per tick is fixed, 1 / 50 Hz, within one tick.
+  EXPECT_NEAR(d.status().time, 0.02 * static_cast<double>(frames), 0.02);
 }
 
 TEST(Director, ALateTickIsAnOverrunAndTheScheduleMovesOn) {
   Director d(robot(), reference_gait());  // 60 Hz: 16.7 ms per tick
+  constexpr auto kFrameWork = std::chrono::milliseconds(30);  // longer than a tick: every tick late
+  constexpr auto kRunFor = std::chrono::milliseconds(400);
   std::atomic<bool> stop{false};
   long frames = 0;
   std::thread loop([&] {
     d.run(stop, [&](const Frame&) {
       ++frames;
-      std::this_thread::sleep_for(std::chrono::milliseconds(30));  // every tick late
+      std::this_thread::sleep_for(kFrameWork);
     });
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  std::this_thread::sleep_for(kRunFor);
   stop = true;
   loop.join();
   const ProducerStats s = d.stats();
   EXPECT_GE(s.overruns, frames - 1);
-  EXPECT_LE(frames, 15);  // ~400 / 30: no catching up with bursts of ticks
+  // kRunFor / kFrameWork = 13.3, and the tick in progress: no catching up with bursts of ticks.
+  EXPECT_LE(frames, 15);
   EXPECT_EQ(s.ticks, frames);
 }
 
@@ -362,7 +387,7 @@ TEST(Director, TheProducerCountsCpuTimePerModuleAndIsReadableFromAnyThread) {
       EXPECT_LE(s.drawer.watch, st.time + 1e-9);
     }
   });
-  for (int k = 0; k < 120; ++k) d.tick();
+  for (int k = 0; k < 2 * kTicksPerSecond; ++k) d.tick();  // two simulated seconds
   stop = true;
   reader.join();
   const ProducerStats s = d.stats();
@@ -370,7 +395,7 @@ TEST(Director, TheProducerCountsCpuTimePerModuleAndIsReadableFromAnyThread) {
   EXPECT_GT(s.drawer.cpu_seconds, 0.0);
   EXPECT_GT(s.world.cpu_seconds, 0.0);
   EXPECT_GT(s.motion.cpu_seconds, s.world.cpu_seconds);  // 1000 Hz of dynamics against 100 Hz of ground checks
-  EXPECT_EQ(s.drawer.cycles, 120);
-  EXPECT_EQ(s.motion.cycles, 2000);
-  EXPECT_EQ(s.world.cycles, 200);
+  EXPECT_EQ(s.drawer.cycles, 120);  // 2 s at 60 Hz
+  EXPECT_EQ(s.motion.cycles, 2000);  // at 1 kHz
+  EXPECT_EQ(s.world.cycles, 200);  // at 100 Hz
 }

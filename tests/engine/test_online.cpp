@@ -22,6 +22,9 @@ namespace {
 using test_support::model;
 using test_support::robot;
 
+constexpr double kMotionRate = 1000.0;  // Hz: OnlineSettings' default, 1 ms per motion cycle
+constexpr double kFineRate = 5000.0;    // Hz: the largest sample rate solve_gait offers (SolveOptions::kRate)
+
 std::shared_ptr<const Solution> solved(double rate, GaitParameters gait = {}) {
   SolveOptions options;
   options.rate = rate;
@@ -29,7 +32,7 @@ std::shared_ptr<const Solution> solved(double rate, GaitParameters gait = {}) {
 }
 // The reference gait sampled at the motion rate (what `bopbop walk` and the tests walk).
 const std::shared_ptr<const Solution>& reference_gait() {
-  static const auto g = solved(1000.0);
+  static const auto g = solved(kMotionRate);
   return g;
 }
 
@@ -206,7 +209,8 @@ TEST(ForwardDynamics, PassiveMotionConservesEnergy) {
   };
   const double E0 = energy(q, qd), h = 1e-4;
   double worst = 0.0, kinetic_seen = 0.0;
-  for (int k = 0; k < 3000; ++k) {
+  constexpr int kSteps = 3000;  // 0.3 s at h
+  for (int k = 0; k < kSteps; ++k) {
     const VecN a1 = accel(q, qd), v2 = qd + 0.5 * h * a1, a2 = accel(q + 0.5 * h * qd, v2);
     const VecN v3 = qd + 0.5 * h * a2, a3 = accel(q + 0.5 * h * v2, v3);
     const VecN v4 = qd + h * a3, a4 = accel(q + h * v3, v4);
@@ -224,7 +228,7 @@ TEST(ForwardDynamics, PassiveMotionConservesEnergy) {
 TEST(Nominal, InterpolatesTheSolvedStepPieceByPiece) {
   // A 1 kHz solution interpolated at the 5 kHz samples of the same gait, on the right segment
   // (one-sided at the breakpoints, where the torques jump).
-  const auto fine = solved(5000.0);
+  const auto fine = solved(kFineRate);
   const Nominal nominal(reference_gait());
   const Samples& x = fine->samples;
   double worst_q = 0.0, worst_P = 0.0, jump = 0.0;
@@ -251,6 +255,7 @@ TEST(Nominal, InterpolatesTheSolvedStepPieceByPiece) {
 TEST(Nominal, TheLeftStepIsTheRightOneMirrored) {
   const Nominal nominal(reference_gait());
   NominalPoint r, l;
+  // 0.3 s lies in the schedule's second segment (index 1), from 0.20 T = 0.15 s to 0.75 T = 0.5625 s.
   nominal.at(0.3, 1, Side::right, r);
   nominal.at(0.3, 1, Side::left, l);
   EXPECT_EQ(l.q[left_knee_pitch], r.q[right_knee_pitch]);
@@ -277,28 +282,30 @@ TEST(OpenLoop, ReproducesTheSolvedStepUntilItsInstabilityTakesOver) {
   // unstable (next test), so a numerical error of 1e-12 grows ~1e9 times over a step: the bound
   // of 1e-4 rad holds over the first 0.4 s at the default rates (1 kHz solution and motion),
   // and over 0.55 s with both at 5 kHz.
-  EXPECT_LT(open_loop_error(reference_gait(), 1000.0, 0.40), 1e-4);
-  const auto fine = solved(5000.0);
-  EXPECT_LT(open_loop_error(fine, 5000.0, 0.55), 1e-4);
+  EXPECT_LT(open_loop_error(reference_gait(), kMotionRate, 0.40), 1e-4);
+  const auto fine = solved(kFineRate);
+  EXPECT_LT(open_loop_error(fine, kFineRate, 0.55), 1e-4);
   // The numerics converge: finer sampling and integration shrink the error at a fixed time.
-  EXPECT_LT(open_loop_error(fine, 5000.0, 0.45), 0.01 * open_loop_error(reference_gait(), 1000.0, 0.45));
+  EXPECT_LT(open_loop_error(fine, kFineRate, 0.45), 0.01 * open_loop_error(reference_gait(), kMotionRate, 0.45));
 }
 
 TEST(OpenLoop, DivergesAtTheRateOfTheUnstableModeOfThePhysics) {
   // The open-loop error grows like exp(lambda t), lambda the largest real eigenvalue of the
   // torque-driven dynamics linearised about the solved step (the pelvis pitching under the
   // trunk's weight): the divergence is the physics, not the integration.
+  // From 0.35 s, where the error is well above rounding, to 0.55 s, where it is still small (about
+  // 1e-3 rad, the table in docs/online.md "Open loop") and grows as exp(lambda t).
   const auto& gait = *reference_gait();
-  const double e1 = open_loop_error(reference_gait(), 1000.0, 0.35);
-  const double e2 = open_loop_error(reference_gait(), 1000.0, 0.55);
-  const double growth = std::log(e2 / e1) / 0.20;
-  double lambda = 0.0;
+  const double e1 = open_loop_error(reference_gait(), kMotionRate, 0.35);
+  const double e2 = open_loop_error(reference_gait(), kMotionRate, 0.55);
+  const double growth = std::log(e2 / e1) / 0.20;  // 1/s, over the 0.20 s between them
+  double lambda = 0.0;  // its mean over the same span: the samples (1 kHz) at 0.35, 0.40, ..., 0.55 s
   for (std::size_t k : {350u, 400u, 450u, 500u, 550u}) lambda += unstable_rate(gait, k) / 5.0;
   EXPECT_GT(lambda, 20.0);  // 1/s: a time constant of tens of milliseconds
   EXPECT_NEAR(growth, lambda, 0.25 * lambda);
   // Over the whole step the amplification exp(integral of lambda) exceeds 1e9: no double-
   // precision replay of the step can stay within 1e-4 rad of it to the end.
-  double exponent = 0.0;
+  double exponent = 0.0;  // by the rectangle rule over every 25th sample: 25 ms at 1 kHz
   for (std::size_t k = 0; k + 25 < gait.samples.size(); k += 25) exponent += unstable_rate(gait, k) * 0.025;
   EXPECT_GT(exponent, std::log(1e9));
 }
@@ -306,9 +313,9 @@ TEST(OpenLoop, DivergesAtTheRateOfTheUnstableModeOfThePhysics) {
 TEST(OpenLoop, AMotionCycleAllocatesNothing) {
   if (!test::kCanCountMallocs) GTEST_SKIP() << "no malloc counting under this allocator";
   MotionCoordinator m(model(), kGround, reference_gait());
-  for (int k = 0; k < 10; ++k) m.cycle();
+  for (int k = 0; k < 10; ++k) m.cycle();  // past the first cycles' one-off work
   const long before = test::malloc_count();
-  for (int k = 0; k < 3000; ++k) m.cycle();  // four steps: boundaries and breakpoints included
+  for (int k = 0; k < 3000; ++k) m.cycle();  // 3 s at 1 kHz, four steps: boundaries and breakpoints included
   EXPECT_EQ(test::malloc_count(), before);
   EXPECT_EQ(m.step(), 4);
 }
@@ -320,14 +327,15 @@ TEST(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
   EXPECT_EQ(max_abs(m.feedback()), 0.0);  // the solved initial state is the nominal: e = ė = 0
   EXPECT_GT(max_abs(m.torque()), 1.0);
   double worst = 0.0;
-  for (int k = 0; k < 750; ++k) {
+  constexpr int kOneStep = 750;  // motion cycles: the reference step's 0.75 s at 1 kHz
+  for (int k = 0; k < kOneStep; ++k) {
     m.cycle();
     worst = std::max(worst, max_abs(m.feedback()));
   }
   EXPECT_LT(worst, 1e-3);  // N m: the feed-forward does the walking
   // Off the nominal it acts: a push gives a correction of newton-metres.
-  m.push(Vec3(10.0, 0.0, 0.0), 0.1);
-  for (int k = 0; k < 50; ++k) m.cycle();
+  m.push(Vec3(10.0, 0.0, 0.0), 0.1);  // N, s: one the walk recovers from (Push, below)
+  for (int k = 0; k < 50; ++k) m.cycle();  // 50 ms into it
   EXPECT_GT(max_abs(m.feedback()), 0.5);
 }
 
@@ -336,7 +344,8 @@ TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
   const GaitParameters& gait = reference_gait()->gait;
   const Samples& x = reference_gait()->samples;
   double worst = 0.0, zmp_off = 0.0;
-  while (m.step() < 110 && !m.fallen()) {
+  constexpr int kSteps = 110;  // over a hundred, as the test's name says
+  while (m.step() < kSteps && !m.fallen()) {
     m.cycle();
     worst = std::max(worst, max_abs(m.q() - m.reference().q));
     // The ZMP of the simulated motion against the solved step's (y mirrored on the left foot),
@@ -345,7 +354,7 @@ TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
     bool at_jump = false;
     for (const ZmpSegment& s : gait.zmp_schedule) at_jump = at_jump || std::abs(t - s.until * gait.step_period) < 1e-6;
     if (at_jump) continue;
-    const auto& solved_zmp = x.zmp[static_cast<std::size_t>(std::lround(t * 1000.0))];
+    const auto& solved_zmp = x.zmp[static_cast<std::size_t>(std::lround(t * kMotionRate))];  // samples at 1 kHz
     const Vec2 expected(solved_zmp[0], lateral_sign(m.support()) * solved_zmp[1]);
     zmp_off = std::max(zmp_off, (m.zmp() - expected).norm());
   }
@@ -353,7 +362,7 @@ TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
   EXPECT_LT(worst, 1e-6);   // rad
   EXPECT_LT(zmp_off, 1e-5);  // m
   // 110 steps of L forward, alternating feet, still on the ground.
-  EXPECT_NEAR(m.support_origin().x(), 110 * gait.step_length, 1e-5);
+  EXPECT_NEAR(m.support_origin().x(), kSteps * gait.step_length, 1e-5);
   EXPECT_NEAR(m.support_origin().y(), 0.0, 1e-9);
   EXPECT_NEAR(m.support_origin().z(), 0.0, 1e-6);
 }
@@ -380,8 +389,11 @@ PushOutcome push_at_one_second(const Vec3& force, double duration) {
   return out;
 }
 
+// Pushes for 0.1 s at mid-step are recovered up to 20 N forward or 10 N sideways and tip the robot
+// from 40 N forward or 20 N sideways (docs/online.md "Pushes and tipping"): the tests stay on
+// either side of those.
 TEST(Push, ASmallPushOnTheTrunkIsRecovered) {
-  for (const Vec3& f : {Vec3(10.0, 0.0, 0.0), Vec3(-10.0, 0.0, 0.0), Vec3(0.0, 5.0, 0.0)}) {
+  for (const Vec3& f : {Vec3(10.0, 0.0, 0.0), Vec3(-10.0, 0.0, 0.0), Vec3(0.0, 5.0, 0.0)}) {  // N
     const PushOutcome o = push_at_one_second(f, 0.1);
     ASSERT_FALSE(o.fallen) << f.transpose() << ": " << o.reason;
     EXPECT_GT(o.worst, 1e-4) << f.transpose();  // it was pushed off the gait
@@ -390,18 +402,18 @@ TEST(Push, ASmallPushOnTheTrunkIsRecovered) {
 }
 
 TEST(Push, ALargePushTipsItAndTheWalkStops) {
-  for (const Vec3& f : {Vec3(60.0, 0.0, 0.0), Vec3(0.0, -40.0, 0.0)}) {
+  for (const Vec3& f : {Vec3(60.0, 0.0, 0.0), Vec3(0.0, -40.0, 0.0)}) {  // N, for 0.2 s
     MotionCoordinator m(model(), kGround, reference_gait());
-    while (m.time() < 1.0 - 1e-9) m.cycle();
+    while (m.time() < 1.0 - 1e-9) m.cycle();  // as push_at_one_second
     m.push(f, 0.2);
-    while (!m.fallen() && m.time() < 1.2) m.cycle();
+    while (!m.fallen() && m.time() < 1.2) m.cycle();  // it falls while pushed
     ASSERT_TRUE(m.fallen()) << f.transpose();
     EXPECT_NE(m.reason().find("ZMP left the left sole"), std::string::npos) << m.reason();
     EXPECT_FALSE(model().sole.contains(m.zmp().x(), m.zmp().y()));
     const VecA q = m.q();
     const double t = m.time();
     const long step = m.step();
-    for (int k = 0; k < 100; ++k) m.cycle();
+    for (int k = 0; k < 100; ++k) m.cycle();  // 0.1 s at 1 kHz
     EXPECT_EQ(max_abs(m.q() - q), 0.0);  // no walking on
     EXPECT_EQ(m.step(), step);
     EXPECT_NEAR(m.time(), t + 0.1, 1e-9);  // while the time goes on
@@ -417,7 +429,7 @@ TEST(Boundaries, EveryLinkStaysPutWhenTheSupportChangesFeet) {
   double step_max = 0.0, boundary_max = 0.0;
   Vec3 last_origin = m.support_origin();
   long boundaries = 0;
-  while (m.step() < 6 && !m.fallen()) {
+  while (m.step() < 6 && !m.fallen()) {  // six boundaries, each foot landing three times
     const long step = m.step();
     m.cycle();
     m.world_poses(now);
@@ -445,12 +457,12 @@ TEST(Boundaries, EveryLinkStaysPutWhenTheSupportChangesFeet) {
 }
 
 TEST(Boundaries, ANewGaitIsTakenAtTheBoundaryWithoutAJump) {
-  GaitParameters slower;
+  GaitParameters slower;  // another period and another length than the reference 0.75 s, 0.204 m
   slower.step_period = 0.8;
   slower.step_length = 0.18;
-  const auto next = solved(1000.0, slower);
+  const auto next = solved(kMotionRate, slower);
   MotionCoordinator m(model(), kGround, reference_gait());
-  while (m.step() < 3 && !m.fallen()) m.cycle();
+  while (m.step() < 3 && !m.fallen()) m.cycle();  // into step 3; the new gait from the boundary into step 4
   ASSERT_FALSE(m.fallen()) << m.reason();
   m.set_gait(next);
   EXPECT_EQ(m.gait(), reference_gait());  // pending until the next boundary
@@ -477,7 +489,8 @@ TEST(Boundaries, ANewGaitIsTakenAtTheBoundaryWithoutAJump) {
   EXPECT_LT(pose_difference(m.last_boundary().before, m.last_boundary().after), 1e-12);
   EXPECT_LE(boundary_moved, step_max);
   EXPECT_LT(feedback_jump, 0.5);  // N m: the reference starts where the old one ended
-  // The blend step lands the swing foot at the new length, and the walk settles on the new gait.
+  // The blend step (4) lands the swing foot at the new length, and the walk settles on the new
+  // gait by step 7.
   double after = 0.0;
   while (m.step() < 8 && !m.fallen()) {
     const long step = m.step();
@@ -499,8 +512,9 @@ TEST(Boundaries, AFootThatLandsTiltedIsHeldSoAndTheNextStepsLevelTheWalk) {
   // A push just before touch-down lands the foot pitched: it is held at that pitch (no jump), and
   // the support ankle takes the pitch up so that the following landings are flat again.
   MotionCoordinator m(model(), kGround, reference_gait());
-  while (m.time() < 1.45 - 1e-9) m.cycle();
-  m.push(Vec3(-15.0, 0.0, 0.0), 0.1);
+  constexpr double kBeforeTouchDown = 1.45;  // s: 50 ms before the second step lands, at 2 T = 1.5 s
+  while (m.time() < kBeforeTouchDown - 1e-9) m.cycle();
+  m.push(Vec3(-15.0, 0.0, 0.0), 0.1);  // N backwards, s: a push the walk recovers from
   std::vector<double> pitch;  // of the held foot, at each boundary
   long step = m.step();
   while (m.step() < 6 && !m.fallen()) {
@@ -519,7 +533,7 @@ TEST(Boundaries, ResetReturnsToTheStartOfTheCurrentGait) {
   MotionCoordinator m(model(), kGround, reference_gait());
   std::vector<Pose> start, now;
   m.world_poses(start);
-  for (int k = 0; k < 2000; ++k) m.cycle();
+  for (int k = 0; k < 2000; ++k) m.cycle();  // 2 s at 1 kHz: into the third step
   m.reset();
   m.world_poses(now);
   EXPECT_EQ(pose_difference(start, now), 0.0);
