@@ -172,6 +172,10 @@ struct Sample {
   double t, y;
 };
 
+// The sample grid of the tests below: 0.01 s, so 100 intervals on [0, 1] and 101 samples with
+// both ends; 0.01 is not a binary fraction, so a grid built by adding it up would drift off k * 0.01.
+constexpr double kSampleInterval = 0.01;
+
 std::vector<Sample> sampled_exp_sin(double t0, double t1, double interval) {
   std::vector<Sample> samples;
   const auto record = [&](double t, const V1& y) { samples.push_back({t, y(0)}); };
@@ -183,10 +187,10 @@ std::vector<Sample> sampled_exp_sin(double t0, double t1, double interval) {
 }
 
 TEST(CashKarpSamples, LandExactlyOnTheGrid) {
-  const std::vector<Sample> samples = sampled_exp_sin(0.0, 1.0, 0.01);
-  ASSERT_EQ(samples.size(), 101u);
+  const std::vector<Sample> samples = sampled_exp_sin(0.0, 1.0, kSampleInterval);
+  ASSERT_EQ(samples.size(), 101u);  // k = 0..100, the last one t1
   for (size_t k = 0; k + 1 < samples.size(); ++k) {
-    EXPECT_EQ(samples[k].t, 0.0 + static_cast<double>(k) * 0.01) << k;
+    EXPECT_EQ(samples[k].t, 0.0 + static_cast<double>(k) * kSampleInterval) << k;
     EXPECT_NEAR(samples[k].y, exact_exp_sin(samples[k].t), 1e-8) << k;
   }
   EXPECT_EQ(samples.back().t, 1.0);
@@ -194,10 +198,10 @@ TEST(CashKarpSamples, LandExactlyOnTheGrid) {
 }
 
 TEST(CashKarpSamples, AnIntervalThatDoesNotDivideTheSpanEndsAtT1) {
-  const std::vector<Sample> samples = sampled_exp_sin(0.0, 1.005, 0.01);
+  const std::vector<Sample> samples = sampled_exp_sin(0.0, 1.005, kSampleInterval);  // half an interval over
   ASSERT_EQ(samples.size(), 102u);  // k = 0..100, then t1
   for (size_t k = 0; k + 1 < samples.size(); ++k) {
-    EXPECT_EQ(samples[k].t, 0.0 + static_cast<double>(k) * 0.01) << k;
+    EXPECT_EQ(samples[k].t, 0.0 + static_cast<double>(k) * kSampleInterval) << k;
     EXPECT_NEAR(samples[k].y, exact_exp_sin(samples[k].t), 1e-8) << k;
   }
   EXPECT_EQ(samples.back().t, 1.005);
@@ -206,9 +210,9 @@ TEST(CashKarpSamples, AnIntervalThatDoesNotDivideTheSpanEndsAtT1) {
 
 // 0.3 + 3 * 0.01 is 0.32999999999999996: that grid point is t1 = 0.33, observed once, as t1.
 TEST(CashKarpSamples, AGridPointWithinRoundingOfT1IsT1) {
-  const std::vector<Sample> samples = sampled_exp_sin(0.3, 0.33, 0.01);
-  ASSERT_EQ(samples.size(), 4u);
-  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(samples[k].t, 0.3 + static_cast<double>(k) * 0.01);
+  const std::vector<Sample> samples = sampled_exp_sin(0.3, 0.33, kSampleInterval);
+  ASSERT_EQ(samples.size(), 4u);  // 0.3, 0.31, 0.32, then t1
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(samples[k].t, 0.3 + static_cast<double>(k) * kSampleInterval);
   EXPECT_EQ(samples.back().t, 0.33);
 }
 
@@ -229,11 +233,12 @@ TEST(CashKarpSamples, SecondOrderObserverGetsTheAccelerationAtTheSample) {
   };
   V1 q(1.0), qd(0.0);
   CashKarpStats stats;
-  ASSERT_EQ(integrate_second_order(accel, 0.0, 1.0, q, qd, 0.01, nullptr, 0, record,
+  ASSERT_EQ(integrate_second_order(accel, 0.0, 1.0, q, qd, kSampleInterval, nullptr, 0, record,
                                    CashKarpSettings{}, stats),
             CashKarpStatus::ok);
-  ASSERT_EQ(times.size(), 101u);
-  for (size_t k = 0; k < times.size(); ++k) EXPECT_EQ(times[k], k == 100 ? 1.0 : static_cast<double>(k) * 0.01);
+  ASSERT_EQ(times.size(), 101u);  // k = 0..100, the last one t1
+  for (size_t k = 0; k < times.size(); ++k)
+    EXPECT_EQ(times[k], k == 100 ? 1.0 : static_cast<double>(k) * kSampleInterval);
   // f at t0, five stages per attempt, f at the end of each accepted step (t1's included).
   EXPECT_EQ(stats.evaluations, 1 + 5 * (stats.accepted + stats.rejected) + stats.accepted);
   EXPECT_EQ(calls, stats.evaluations);
@@ -366,7 +371,7 @@ TEST(CashKarpFailure, StiffProblemRunsOutOfSteps) {
     return true;
   };
   CashKarpSettings settings;
-  settings.max_steps = 20000;
+  settings.max_steps = 20000;  // far fewer than the 3e6 steps of 3e-6 s that [0, 10] would take
   V1 y(1.0);
   CashKarpStats stats;
   EXPECT_EQ(integrate(system, 0.0, 10.0, y, 0.0, nullptr, 0, ignore, settings, stats),
@@ -389,11 +394,13 @@ TEST(CashKarpFailure, InvalidArgumentsAreRefused) {
 }
 
 // A 10-dof second-order system (the size of BopBop's tree) with samples and breakpoints: no
-// allocation anywhere in the integration.
+// allocation anywhere in the integration. It spans one reference step, 0.75 s, sampled every
+// 0.01 s (75 samples after t0), and its forcing jumps at a breakpoint, 0.2 s.
 TEST(CashKarpAllocation, IntegrateDoesNotAllocate) {
   using V10 = Vector<10>;
+  constexpr double kStep = 0.75, kJump = 0.2;  // s
   const auto accel = [](double t, const V10& q, const V10& qd, V10& qdd) {
-    qdd = -q - 0.1 * qd + V10::Constant(t < 0.2 ? 0.0 : 1.0);
+    qdd = -q - 0.1 * qd + V10::Constant(t < kJump ? 0.0 : 1.0);
     return true;
   };
   double last_t = 0, sum = 0;
@@ -403,17 +410,17 @@ TEST(CashKarpAllocation, IntegrateDoesNotAllocate) {
   };
   if (!test::kCanCountMallocs) GTEST_SKIP() << "malloc cannot be counted here";
   V10 q = V10::LinSpaced(0.0, 1.0), qd = V10::Zero();
-  const double breakpoints[] = {0.2};
+  const double breakpoints[] = {kJump};
   CashKarpStats stats;
   const long before = test::malloc_count();
-  const CashKarpStatus status = integrate_second_order(accel, 0.0, 0.75, q, qd, 0.01, breakpoints,
+  const CashKarpStatus status = integrate_second_order(accel, 0.0, kStep, q, qd, kSampleInterval, breakpoints,
                                                        1, observe, CashKarpSettings{}, stats);
   const long allocations = test::malloc_count() - before;
   ASSERT_EQ(status, CashKarpStatus::ok);
   EXPECT_EQ(allocations, 0);
-  EXPECT_EQ(last_t, 0.75);
+  EXPECT_EQ(last_t, kStep);
   EXPECT_TRUE(std::isfinite(sum));
-  EXPECT_GT(stats.accepted, 75);
+  EXPECT_GT(stats.accepted, 75);  // steps stop at every sample: at least one per sample interval
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ TEST_P(BothSupports, PaperMassMatrixAndBiasEqualNewtonEuler) {
   PaperDynamics paper;
   NewtonEulerData d;
   for (int trial = 0; trial < 50; ++trial) {
+    // Random states of walking magnitudes: angles up to 1 rad, rates 3 rad/s, accelerations 10 rad/s^2.
     const VecN q = random_vector(rng, 1.0), qd = random_vector(rng, 3.0), qdd = random_vector(rng, 10.0);
     paper_dynamics(tree, q, qd, paper);
     const MatN H = rnea_mass_matrix(tree, q);
@@ -80,6 +81,7 @@ TEST_P(BothSupports, ZmpEquationsAreTheFloorMomentAboutTheZmp) {
   for (int trial = 0; trial < 50; ++trial) {
     VecN q = random_vector(rng, 0.6), qd = random_vector(rng, 2.0), qdd = random_vector(rng, 8.0);
     for (int k : {floor_roll, floor_pitch}) q[k] = qd[k] = qdd[k] = 0.0;
+    // A ZMP on the sole (0.152 m by 0.055 m about its centre): x = -0.04, 0 or 0.04 m, y = 0 or 0.01 m.
     const Vec3 p(0.04 * (trial % 3 - 1), 0.01 * (trial % 2), 0.0);
     VecN qdd0 = qdd;
     for (int x : kCompensating) qdd0[x] = 0.0;

@@ -24,18 +24,24 @@ const HumanGait& gait() {
   return g;
 }
 
-// The shipped 1 m body, or all of it scaled.
+// The shipped 1 m body (models/bopbop.urdf, from Winter's fractions of the height H), or all of it scaled.
 LegGeometry body(double scale) {
   LegGeometry g;
-  g.thigh = 0.245 * scale;
-  g.shank = 0.246 * scale;
+  g.thigh = 0.245 * scale;  // Winter: hip (0.530 H) to knee (0.285 H)
+  g.shank = 0.246 * scale;  // Winter: knee (0.285 H) to ankle (0.039 H)
+  // The sole centre is a quarter of the 0.152 H foot ahead of the ankle (scripts/make_urdf.py), and
+  // the ankle is Winter's 0.039 H above the sole.
   g.ankle_from_sole = Vec3(-0.038, 0.0, 0.039) * scale;
-  g.hip_width = 0.10 * scale;
-  g.hip_from_pelvis = Vec3(0.0, -0.05 * scale, 0.0);
+  g.hip_width = 0.10 * scale;  // the URDF's hip_width = 0.1 H
+  g.hip_from_pelvis = Vec3(0.0, -0.05 * scale, 0.0);  // the right hip, half the hip width to the right
   return g;
 }
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfSole = 0.076;  // half the foot length, 0.152 H (Winter), per metre of body height
+// The data file's gait events, phases of the cycle from this leg's heel strike: the other foot's
+// toe-off (single support starts) and this foot's (its swing starts).
+constexpr double kOtherToeOff = 0.138, kToeOff = 0.641;
+constexpr double kReferenceLength = 0.204, kReferencePeriod = 0.75;  // m, s: the paper's reference gait
 
 // ---- Forward kinematics (independent of the code under test) ------------------------------------------
 // URDF: child frame = parent frame * R_y(q); absolute pitches add down the chain; a leg link hangs
@@ -100,11 +106,12 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (double scale : {1.0, 1.7}) {
+  for (double scale : {1.0, 1.7}) {  // the shipped body, and one 1.7 m tall
     const LegGeometry g = body(scale);
-    for (double length : {LegMotion::min_step_length(g), 0.1 * scale, 0.204 * scale, 0.3 * scale,
+    for (double length : {LegMotion::min_step_length(g), 0.1 * scale, kReferenceLength * scale, 0.3 * scale,
                           LegMotion::max_step_length(g)})
-      for (double period : {LegMotion::kMinPeriod, 0.75, LegMotion::kMaxPeriod}) out.push_back({scale, length, period});
+      for (double period : {LegMotion::kMinPeriod, kReferencePeriod, LegMotion::kMaxPeriod})
+        out.push_back({scale, length, period});
   }
   return out;
 }
@@ -232,6 +239,7 @@ double largest_qdd_step(const LegMotion& motion, int n) {
 }
 
 TEST_P(LegMotionCase, AccelerationsAreContinuous) {
+  // Twice the phases: a continuous qdd's largest step halves (0.5, with a margin), a jump's stays.
   const double coarse = largest_qdd_step(motion_, 2000), fine = largest_qdd_step(motion_, 4000);
   EXPECT_LT(fine, 0.55 * coarse);
   LegJoints j;
@@ -246,6 +254,8 @@ TEST_P(LegMotionCase, AccelerationsAreContinuous) {
 TEST_P(LegMotionCase, JointLimitsHold) {
   for (int k = 0; k <= 4 * kGrid; ++k) {
     const LegJoints j = at_phase(k / (4.0 * kGrid));
+    // rad: models/bopbop.urdf's limits, but for the knee's 0.05 rad off the straight leg (the
+    // limits of leg_motion.hpp, kAnkleLimit, kKneeMin and kKneeMax, kHipLimit, stated again here).
     for (int ankle : {leg_joint::support_ankle, leg_joint::swing_ankle}) {
       EXPECT_GE(j.q[ankle], -0.8);
       EXPECT_LE(j.q[ankle], 0.8);
@@ -303,22 +313,24 @@ std::pair<double, double> extremes(const Series& s, double begin, double end) {
 }
 
 TEST(LegMotionShape, PelvisRisesAndFallsLikeTheHumanPelvis) {
-  // Single support of the data's leg: the other toe-off to the other heel strike (13.8 % to 49.7 %).
-  const double begin = 0.138, end = begin + 1.0 - 0.641;
+  // Single support of the data's leg: the other toe-off to the other heel strike (13.8 % to 49.7 %),
+  // which comes a swing (1 - kToeOff of the cycle, the legs alike) after the other toe-off.
+  const double begin = kOtherToeOff, end = begin + 1.0 - kToeOff;
   const auto [human_top, human_bottom] = extremes(read_column("pelvis_height_minus_mean_m"), begin, end);
   EXPECT_NEAR(human_top, 0.5, 0.05);  // the human data: highest at mid-step ...
   EXPECT_TRUE(human_bottom < 0.1 || human_bottom > 0.9);  // ... lowest at an end
-  for (double L : {0.05, 0.204, 0.35}) {
-    const LegMotion motion(body(1.0), gait(), L, 0.75);
+  for (double L : {0.05, kReferenceLength, 0.35}) {  // m: short, the reference, long
+    const LegMotion motion(body(1.0), gait(), L, kReferencePeriod);
     double top = -INFINITY, bottom = INFINITY, at_top = 0.0;
     for (int k = 0; k <= 1000; ++k) {
-      const double z = motion.pelvis(k / 1000.0 * 0.75).z;
+      const double z = motion.pelvis(k / 1000.0 * kReferencePeriod).z;
       if (z > top) top = z, at_top = k / 1000.0;
       bottom = std::min(bottom, z);
     }
     EXPECT_NEAR(at_top, human_top, 0.1) << "L=" << L;
     EXPECT_LT(motion.pelvis(0.0).z - bottom, 0.05 * (top - bottom)) << "L=" << L;  // lowest at the ends
-    // The oscillation grows with the step (the hip's arc over the stance foot).
+    // The oscillation grows with the step (the hip's arc over the stance foot): over 2 cm on the
+    // long step, under 2 mm on the short one.
     if (L > 0.3) {
       EXPECT_GT(top - bottom, 0.02);
     }
@@ -329,26 +341,28 @@ TEST(LegMotionShape, PelvisRisesAndFallsLikeTheHumanPelvis) {
 }
 
 TEST(LegMotionShape, SwingFootIsHighestWhenTheHumanSwingKneeIsMostBent) {
-  const double begin = 0.641, end = 1.0;
+  const double begin = kToeOff, end = 1.0;  // the data's leg in swing: toe-off to heel strike
   const double human_peak = extremes(read_column("knee_flexion_deg"), begin, end).first;
-  const LegMotion motion(body(1.0), gait(), 0.204, 0.75);
+  const LegMotion motion(body(1.0), gait(), kReferenceLength, kReferencePeriod);
   double top = -INFINITY, at_top = 0.0;
   for (int k = 0; k <= 1000; ++k) {
-    const PathPoint sole = motion.swing_sole(k / 1000.0 * 0.75);
+    const PathPoint sole = motion.swing_sole(k / 1000.0 * kReferencePeriod);
     if (sole.z > top) top = sole.z, at_top = k / 1000.0;
     EXPECT_GE(sole.xd, -1e-12);  // the swing foot never moves back
   }
   EXPECT_NEAR(at_top, human_peak, 0.1);
-  EXPECT_NEAR(top, 0.05 * (0.245 + 0.246), 1e-5 * top);  // the stated peak clearance
+  // The stated peak clearance (leg_motion.cpp): 5 % of the leg, thigh + shank.
+  EXPECT_NEAR(top, 0.05 * (0.245 + 0.246), 1e-5 * top);
 }
 
 TEST(LegMotionShape, ScaledBodyHasTheSameAngles) {
-  for (double L : {0.05, 0.204, 0.38}) {
-    const LegMotion small(body(1.0), gait(), L, 0.75), large(body(1.7), gait(), 1.7 * L, 0.75);
+  for (double L : {0.05, kReferenceLength, 0.38}) {  // m: short, the reference, near the longest (0.400 m)
+    const LegMotion small(body(1.0), gait(), L, kReferencePeriod),
+        large(body(1.7), gait(), 1.7 * L, kReferencePeriod);
     for (int k = 0; k <= 100; ++k) {
       LegJoints a, b;
-      small.at(k / 100.0 * 0.75, a);
-      large.at(k / 100.0 * 0.75, b);
+      small.at(k / 100.0 * kReferencePeriod, a);
+      large.at(k / 100.0 * kReferencePeriod, b);
       EXPECT_LT((a.q - b.q).cwiseAbs().maxCoeff(), 1e-10);
       EXPECT_LT((a.qd - b.qd).cwiseAbs().maxCoeff(), 1e-9);
     }
@@ -368,23 +382,24 @@ void expect_invalid(double length, double period, const std::string& field) {
 }
 
 TEST(LegMotionArguments, OutOfRangeLengthOrPeriodIsRefusedByName) {
+  // The documented ranges (leg_motion.hpp): 0.0196 m to 0.400 m on the 1 m body, 0.3 s to 2 s.
   const double low = LegMotion::min_step_length(body(1.0)), high = LegMotion::max_step_length(body(1.0));
   EXPECT_LE(low, 0.02);
   EXPECT_GE(high, 0.40);
-  expect_invalid(0.5 * low, 0.75, "step_length");
-  expect_invalid(1.01 * high, 0.75, "step_length");
-  expect_invalid(-0.2, 0.75, "step_length");
-  expect_invalid(NAN, 0.75, "step_length");
-  expect_invalid(0.204, 0.29, "step_period");
-  expect_invalid(0.204, 2.01, "step_period");
-  expect_invalid(0.204, 0.0, "step_period");
+  expect_invalid(0.5 * low, kReferencePeriod, "step_length");
+  expect_invalid(1.01 * high, kReferencePeriod, "step_length");
+  expect_invalid(-0.2, kReferencePeriod, "step_length");
+  expect_invalid(NAN, kReferencePeriod, "step_length");
+  expect_invalid(kReferenceLength, 0.29, "step_period");  // just under kMinPeriod
+  expect_invalid(kReferenceLength, 2.01, "step_period");  // just over kMaxPeriod
+  expect_invalid(kReferenceLength, 0.0, "step_period");
 }
 
 TEST(HumanGaitFile, LoadsTheShippedCycle) {
   const HumanGait& g = gait();
-  ASSERT_EQ(g.phase.size(), 101u);
-  EXPECT_DOUBLE_EQ(g.ipsilateral_toe_off, 0.641);
-  EXPECT_DOUBLE_EQ(g.contralateral_toe_off, 0.138);
+  ASSERT_EQ(g.phase.size(), 101u);  // 0 % to 100 % of the cycle by 1 %
+  EXPECT_DOUBLE_EQ(g.ipsilateral_toe_off, kToeOff);
+  EXPECT_DOUBLE_EQ(g.contralateral_toe_off, kOtherToeOff);
   EXPECT_NEAR(g.thigh_pitch[0], -21.1823 * kPi / 180, 1e-12);  // file: thigh 21.18 deg, distal end forward
   EXPECT_NEAR(g.shank_pitch[100], -23.5176 * kPi / 180, 1e-12);
 }

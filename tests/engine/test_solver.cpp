@@ -16,6 +16,8 @@ namespace {
 
 using test_support::robot;
 
+// The reference gait sampled at 2 kHz: samples close enough for the trapezoid work integral and
+// the finite-difference momentum rates below to be accurate.
 const Solution& reference(double rate = 2000.0) {
   static const Solution s = [rate] {
     SolveOptions o;
@@ -116,7 +118,9 @@ TEST(Solver, ZmpFromMomentumRatesFollowsTheSchedule) {
   const double T = s.gait.step_period;
   double worst = 0.0;
   for (std::size_t k = 2; k + 2 < x.size(); ++k) {
-    bool near_jump = false;  // the trunk's acceleration jumps at the schedule's breakpoints
+    // The trunk's acceleration jumps at the schedule's breakpoints: skip the samples whose
+    // five-point stencil (k - 2 to k + 2) reaches one.
+    bool near_jump = false;
     for (const ZmpSegment& seg : s.gait.zmp_schedule) near_jump |= std::abs(x.t[k] - seg.until * T) < 2.5 * dt;
     if (near_jump) continue;
     const auto rate = [&](auto get) {
@@ -183,7 +187,7 @@ TEST(Solver, SamplesFallOnConstantIntervalsFromZeroToT) {
   SolveOptions o;
   o.rate = 200.0;
   const Solution s = solve_gait(robot().model, robot().human, GaitParameters{}, o);
-  ASSERT_EQ(s.samples.size(), 151u);
+  ASSERT_EQ(s.samples.size(), 151u);  // 0.75 s at 200 Hz, both ends
   for (std::size_t k = 0; k < s.samples.size(); ++k) EXPECT_EQ(s.samples.t[k], 0.0 + static_cast<double>(k) * (1.0 / 200.0));
 }
 
@@ -201,7 +205,7 @@ TEST(Solver, ColdSolveConvergesAcrossTheDocumentedRanges) {
       g.step_period = P.min + (P.max - P.min) * i / 4.0;
       g.step_length = L.min + (L.max - L.min) * j / 4.0;
       SolveOptions o;
-      o.rate = 50.0;
+      o.rate = 50.0;  // Hz: coarse samples, since only the convergence is checked
       try {
         const Solution s = solve_gait(robot().model, robot().human, g, o);
         EXPECT_LT(s.summary.residual, 1e-9) << "T " << g.step_period << " L " << g.step_length;
@@ -214,9 +218,9 @@ TEST(Solver, ColdSolveConvergesAcrossTheDocumentedRanges) {
 
 TEST(Solver, WarmStartReachesTheSameGaitAsAColdStart) {
   GaitParameters g;
-  g.step_length = 0.214;
+  g.step_length = 0.214;  // m: 1 cm longer than the reference gait, the warm start
   SolveOptions o;
-  o.rate = 100.0;
+  o.rate = 100.0;  // Hz: coarse samples, since only the initial states and the costs are compared
   const Solution cold = solve_gait(robot().model, robot().human, g, o);
   o.warm_start = &reference();
   const Solution warm = solve_gait(robot().model, robot().human, g, o);
@@ -226,7 +230,7 @@ TEST(Solver, WarmStartReachesTheSameGaitAsAColdStart) {
 
 TEST(Solver, OutOfRangeParametersAreRefusedNamingTheField) {
   GaitParameters g;
-  g.step_period = 5.0;
+  g.step_period = 5.0;  // s: GaitParameters::kPeriod ends at 1.2 s
   try {
     solve_gait(robot().model, robot().human, g);
     FAIL() << "accepted a 5 s step";
@@ -242,7 +246,7 @@ TEST(Solver, OutOfRangeParametersAreRefusedNamingTheField) {
   } catch (const ParameterError& e) {
     EXPECT_EQ(e.field(), "zmp_schedule[1].until");
   }
-  g.zmp_schedule = {{0.5, 0.0, 0.0}, {1.0, 0.5, 0.0}};
+  g.zmp_schedule = {{0.5, 0.0, 0.0}, {1.0, 0.5, 0.0}};  // x = 0.5 m: the sole is 0.152 m long
   try {
     solve_gait(robot().model, robot().human, g);
     FAIL() << "accepted a ZMP off the sole";

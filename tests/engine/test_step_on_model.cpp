@@ -56,7 +56,7 @@ TEST_P(StepOnModel, SwingFootLiftsOffAndLandsFlatOneStepAheadAtRest) {
   const LegMotion legs(robot().model.leg, robot().human, L, T);
   const double w = robot().model.leg.hip_width;
   const Side support = Side::right, swing = Side::left;
-  const double eps = 1e-6;
+  const double eps = 1e-6;  // s: the one-sided difference's step
   for (double t : {0.0, T}) {
     const auto poses = link_poses(support, legs, t, Vec2::Zero(), Vec3::Zero());
     const Vec3 expected(t == 0.0 ? -L : L, w, 0.0);  // the left foot is at +y, the hip width away
@@ -66,7 +66,7 @@ TEST_P(StepOnModel, SwingFootLiftsOffAndLandsFlatOneStepAheadAtRest) {
     const Vec3 moved = sole_centre(link_poses(support, legs, t_near, Vec2::Zero(), Vec3::Zero()), swing);
     EXPECT_LT((moved - expected).norm() / eps, 1e-4) << "t " << t;
   }
-  for (int k = 1; k < 100; ++k) {  // clearance, and the support foot and pelvis as prescribed
+  for (int k = 1; k < 100; ++k) {  // 99 times inside the step: clearance, and the support foot and pelvis as prescribed
     const double t = T * k / 100.0;
     const auto poses = link_poses(support, legs, t, Vec2::Zero(), Vec3::Zero());
     EXPECT_GT(sole_centre(poses, swing).z(), 0.0) << "t " << t;
@@ -84,7 +84,7 @@ TEST_P(StepOnModel, StepsChainWithTheLegsSwapped) {
   // gait that makes them W times the step's initial ones (equation 11).
   const auto [L, T] = GetParam();
   const LegMotion legs(robot().model.leg, robot().human, L, T);
-  const Vec2 qx(0.05, -0.1);
+  const Vec2 qx(0.05, -0.1);  // rad: any waist angles, not zero
   const auto end = link_poses(Side::right, legs, T, qx, Vec3::Zero());
   const auto next = link_poses(Side::left, legs, 0.0, qx, Vec3(L, robot().model.leg.hip_width, 0));
   ASSERT_EQ(end.size(), next.size());
@@ -92,6 +92,8 @@ TEST_P(StepOnModel, StepsChainWithTheLegsSwapped) {
     EXPECT_LT(pose_distance(pose, next.at(link)), 1e-9) << robot().model.links[static_cast<std::size_t>(link)].name;
 }
 
+// The reference gait and others across GaitParameters' ranges (0.05 to 0.34 m, 0.5 to 1.2 s), the
+// longest step and the shortest period among them.
 INSTANTIATE_TEST_SUITE_P(Gaits, StepOnModel,
                          ::testing::Values(Gait{0.204, 0.75}, Gait{0.10, 0.5}, Gait{0.30, 1.1}, Gait{0.34, 0.6}),
                          [](const auto& p) {

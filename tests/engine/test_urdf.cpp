@@ -255,7 +255,7 @@ Pose rotation(const Vec3& axis, double q) {
 TEST(urdfBody, SignConventionsAreTheFilesOwn) {
   const Model& m = bopbop();
   auto moved = [&](int j, const Vec3& point) {  // a point of the child link, in the parent
-    return (m.joints[j].origin * rotation(m.joints[j].axis, 0.3)) * point;
+    return (m.joints[j].origin * rotation(m.joints[j].axis, 0.3)) * point;  // any positive angle, rad
   };
   const Vec3 down(0, 0, -0.1), up(0, 0, 0.1), toe(0.1, 0, 0);
   const Pose hip = m.joints[right_hip_pitch].origin, knee = m.joints[right_knee_pitch].origin;
@@ -594,11 +594,13 @@ TEST_F(urdfErrors, LopsidedLegsAreNamed) {
 }
 
 TEST_F(urdfErrors, NegativeMassIsNamed) {
+  // The trunk's mass in the file: (HAT 0.678 - pelvis 0.142) of the 30 kg body.
   replace("<mass value=\"16.08\"/>", "<mass value=\"-16.08\"/>");
   EXPECT_CONTAINS(error(), "link trunk has a negative mass, -16.08 kg");
 }
 
 TEST_F(urdfErrors, ReversedLimitsAreNamed) {
+  // The waist pitch's limits in the file, swapped.
   replace("lower=\"-0.9\" upper=\"0.9\"", "lower=\"0.9\" upper=\"-0.9\"", "<joint name=\"waist_pitch\"");
   EXPECT_CONTAINS(error(), "waist_pitch has its lower limit 0.9 rad above its upper limit -0.9 rad");
 }
