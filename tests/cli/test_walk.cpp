@@ -52,7 +52,8 @@ TEST(Walk, CsvHasOneRowPerFrameOfTheStepsWalked) {
     else rows.push_back(line);
   }
   const std::vector<std::string> columns = split(header, ',');
-  ASSERT_EQ(columns.size(), 15u + 16u + 10u * 7u);  // BopBop's 10 links, 7 numbers each
+  // index to pen_z (15), q and power of the 8 joints (16), BopBop's 10 links' x y z qw qx qy qz (70).
+  ASSERT_EQ(columns.size(), 15u + 16u + 10u * 7u);
   EXPECT_EQ(columns[1], "time");
   EXPECT_EQ(columns[15], "q:right_ankle_pitch");
   const auto column = [&](const std::string& name) {
@@ -61,8 +62,11 @@ TEST(Walk, CsvHasOneRowPerFrameOfTheStepsWalked) {
     ADD_FAILURE() << "no column " << name;
     return std::size_t{0};
   };
-  // 3 steps of 0.75 s at 60 frames per second: the frames before t = 2.25 s.
+  // 3 steps of 0.75 s at 60 frames per second: the frames before t = 2.25 s, those of ticks 1 to
+  // 134 (tick k at k / 60 s, the 135th at 2.25 s).
   EXPECT_EQ(rows.size(), 134u);
+  // s: a frame is 16 or 17 motion cycles of 1 ms (1000 / 60 Hz = 16.7), so never 17.5 ms apart.
+  constexpr double kLongestFrameInterval = 0.0175;
   double previous_time = 0.0;
   long last_step = 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -71,7 +75,7 @@ TEST(Walk, CsvHasOneRowPerFrameOfTheStepsWalked) {
     EXPECT_EQ(std::stol(v[0]), static_cast<long>(k));
     const double t = std::stod(v[1]);
     EXPECT_GT(t, previous_time);
-    EXPECT_LT(t - previous_time, 0.0175);
+    EXPECT_LT(t - previous_time, kLongestFrameInterval);
     previous_time = t;
     const long step = std::stol(v[2]);
     EXPECT_TRUE(step == last_step || step == last_step + 1);
@@ -81,13 +85,15 @@ TEST(Walk, CsvHasOneRowPerFrameOfTheStepsWalked) {
     for (const std::string& x : v) EXPECT_NE(x, "nan");
   }
   EXPECT_EQ(last_step, 2);
-  // The pelvis advances L per step of T (0.204 m in 0.75 s); the feet stand the hip width apart
-  // (0.1 m), the right one at the origin.
+  // The pelvis advances L per step of T (0.204 m in 0.75 s, the reference gait's); the feet stand
+  // the hip width apart (0.1 m, 0.1 H of the 1 m body), the right one at the origin.
+  constexpr double kStepLength = 0.204, kStepPeriod = 0.75, kHipWidth = 0.1;  // m, s, m
   const std::vector<std::string> first = split(rows.front(), ','), last = split(rows.back(), ',');
   const double seconds = std::stod(last[1]) - std::stod(first[1]);
-  EXPECT_NEAR(std::stod(last[column("pelvis:x")]) - std::stod(first[column("pelvis:x")]), 0.204 / 0.75 * seconds, 0.02);
-  EXPECT_NEAR(std::stod(first[column("left_foot:y")]) - std::stod(first[column("right_foot:y")]), 0.1, 1e-6);
-  EXPECT_LT(std::abs(std::stod(first[column("right_foot:y")])), 0.05);
+  EXPECT_NEAR(std::stod(last[column("pelvis:x")]) - std::stod(first[column("pelvis:x")]),
+              kStepLength / kStepPeriod * seconds, 0.02);
+  EXPECT_NEAR(std::stod(first[column("left_foot:y")]) - std::stod(first[column("right_foot:y")]), kHipWidth, 1e-6);
+  EXPECT_LT(std::abs(std::stod(first[column("right_foot:y")])), 0.5 * kHipWidth);  // the right foot, not the left
 }
 
 TEST(Walk, JsonIsTheWebSocketsHelloThenStateFrames) {
@@ -104,10 +110,10 @@ TEST(Walk, JsonIsTheWebSocketsHelloThenStateFrames) {
     EXPECT_EQ(f.at("type"), "state");
     EXPECT_EQ(f.at("index").get<long>(), static_cast<long>(states));
     EXPECT_TRUE(f.at("links").contains("trunk"));
-    EXPECT_EQ(f.at("q").size(), 8u);
+    EXPECT_EQ(f.at("q").size(), 8u);  // the actuated joints
     ++states;
   }
-  EXPECT_EQ(states, 23u);  // one 0.8 s step at 30 frames per second: t < 0.8 s
+  EXPECT_EQ(states, 23u);  // one 0.8 s step at 30 frames per second: ticks 1 to 23 of k / 30 s, t < 0.8 s
 }
 
 TEST(Walk, HelpListsEveryFlagWithUnitsAndDefaults) {

@@ -74,7 +74,7 @@ TEST(CachedBody, IfNoneMatchWithItsEtagIsNotModified) {
 
   for (const std::string& tag : {etag, "W/" + etag, "\"x\" , " + etag, std::string("*")}) cache.respond(keep, tag, kRequest);
   cache.respond(keep, "\"x\"", kRequest);
-  ASSERT_EQ(answers.size(), 6u);
+  ASSERT_EQ(answers.size(), 6u);  // the first, the four that hold the ETag, the one that does not
   for (std::size_t i = 1; i < 5; ++i) {
     EXPECT_EQ(answers[i].status, 304) << i;
     EXPECT_EQ(answers[i].body, "") << i;

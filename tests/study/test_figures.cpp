@@ -66,6 +66,9 @@ double lateral_range(const PenPath& path) {
 }
 
 constexpr double kDeg = M_PI / 180.0;
+// m: the shortest step of Figure 6's trend in BopBop; below it, at 0.05 m, the trend is not
+// reproduced (docs/results.md, Figure 6).
+constexpr double kFigure6From = 0.06;
 
 TEST(FigureStudy, EveryGridPointHasAPeriodicGaitAndEveryPenValueAPath) {
   const FigureStudy& s = study();
@@ -73,8 +76,8 @@ TEST(FigureStudy, EveryGridPointHasAPeriodicGaitAndEveryPenValueAPath) {
     ADD_FAILURE() << "T = " << r.gait.step_period << ", L = " << r.gait.step_length << ": " << r.error_message;
   EXPECT_EQ(s.by_period.points.size(), 29u);  // 0.5 to 1.2 s by 0.025 s, both ends: the whole accepted range
   EXPECT_EQ(s.by_length.points.size(), 31u);  // 0.05 to 0.34 m by 0.01 m, and 0.204 m
-  EXPECT_EQ(s.by_period.paths.size(), 6u);
-  EXPECT_EQ(s.by_length.paths.size(), 5u);
+  EXPECT_EQ(s.by_period.paths.size(), 6u);  // the pen paths of Figure 4: 0.5, 0.6, 0.75, 0.9, 1.05, 1.2 s
+  EXPECT_EQ(s.by_length.paths.size(), 5u);  // of Figure 6: 0.06, 0.13, 0.204, 0.27, 0.34 m
 }
 
 // The drawn paths: the second step must continue the first (the mirror onto the left foot,
@@ -113,7 +116,7 @@ TEST(Figure5, SlowerStepsTakeLessPower) { EXPECT_TRUE(moves(study().by_period, p
 TEST(Figure5, EnergyPerMetreRisesWithPeriodFromItsMinimumNearTheReference) {
   const Sweep& s = study().by_period;
   const std::size_t min = index_of_min(s, energy_per_metre);
-  EXPECT_GE(period(s.points[min]), 0.65);
+  EXPECT_GE(period(s.points[min]), 0.65);  // s: it is at 0.725 s today (docs/results.md)
   EXPECT_LE(period(s.points[min]), GaitParameters{}.step_period);
   EXPECT_TRUE(moves(s, period, energy_per_metre, +1, min, s.points.size() - 1));
 }
@@ -123,7 +126,7 @@ TEST(Figure5, EnergyPerMetreRisesWithPeriodFromItsMinimumNearTheReference) {
 TEST(Figure5, EnergyPerMetreFallsWithPeriodBelowItsMinimum) {
   const Sweep& s = study().by_period;
   const std::size_t min = index_of_min(s, energy_per_metre);
-  EXPECT_GE(min, 4u) << "the minimum is no longer inside the grid";
+  EXPECT_GE(min, 4u) << "the minimum is no longer inside the grid";  // at or past 0.5 + 4 * 0.025 = 0.6 s
   EXPECT_TRUE(moves(s, period, energy_per_metre, -1, 0, min));
 }
 
@@ -139,8 +142,10 @@ TEST(Figure5, BalanceEnergyRisesAndLegEnergyFallsWithPeriod) {
 // 0.06 m up.
 TEST(Figure6, LongerStepsMoveTheTrunkMoreBackAndForth) {
   const Sweep& s = study().by_length;
-  EXPECT_TRUE(moves(s, length, fore_aft_excursion, +1, index_at(s, length, 0.06), s.points.size() - 1));
-  EXPECT_GT(fore_aft_excursion(s.points.back()), 5.0 * fore_aft_excursion(s.points[index_at(s, length, 0.06)]));
+  const std::size_t from = index_at(s, length, kFigure6From);
+  EXPECT_TRUE(moves(s, length, fore_aft_excursion, +1, from, s.points.size() - 1));
+  // Not a marginal effect: 69.5 mm at 0.34 m against 5.6 mm at 0.06 m (docs/results.md).
+  EXPECT_GT(fore_aft_excursion(s.points.back()), 5.0 * fore_aft_excursion(s.points[from]));
 }
 
 // Not reproduced at the shortest steps: the ZMP still travels 55 mm from heel to toe whatever
@@ -148,7 +153,9 @@ TEST(Figure6, LongerStepsMoveTheTrunkMoreBackAndForth) {
 // at 0.06 m.
 TEST(Figure6, TheShortestStepsKeepAFloorOfForeAftMotion) {
   const Sweep& s = study().by_length;
-  EXPECT_GT(fore_aft_excursion(s.points.front()), fore_aft_excursion(s.points[index_at(s, length, 0.06)]));
+  const std::size_t from = index_at(s, length, kFigure6From);
+  EXPECT_GT(fore_aft_excursion(s.points.front()), fore_aft_excursion(s.points[from]));
+  // m: the floor, 5.6 mm at its lowest (0.06 m) today.
   for (const StudyPoint& p : s.points) EXPECT_GT(fore_aft_excursion(p), 0.004) << "L = " << length(p);
 }
 
@@ -163,9 +170,10 @@ TEST(Figure6, WithTheZmpAtTheFootCentreTheShortestStepsFollowTheTrend) {
     gait.step_length = step_length;
     return solve_gait(robot().model, robot().human, gait).summary.pen_forward_excursion;
   };
-  EXPECT_LT(excursion(0.05), excursion(0.06));
+  EXPECT_LT(excursion(0.05), excursion(kFigure6From));
   const Sweep& s = study().by_length;
-  EXPECT_GT(excursion(0.204), fore_aft_excursion(s.points[index_at(s, length, 0.204)]));
+  const double reference = GaitParameters{}.step_length;  // 0.204 m
+  EXPECT_GT(excursion(reference), fore_aft_excursion(s.points[index_at(s, length, reference)]));
 }
 
 // Paper, Figure 7: the larger the step, the greater the power. Holds.
