@@ -1,4 +1,4 @@
-// Engine benchmarks (issue targets in docs/performance.md):
+// Engine benchmarks (targets and numbers in docs/performance.md, "Engine"):
 //   build/release/bench/bench_engine --benchmark_min_time=0.5
 #include "engine/dynamics.hpp"
 #include "engine/leg_motion.hpp"

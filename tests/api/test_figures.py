@@ -1,4 +1,4 @@
-"""GET /api/figures (issue 6): the same data as the figures.json `bopbop figures --out DIR`
+"""GET /api/figures (api.md "GET /api/figures"): the same data as the figures.json `bopbop figures --out DIR`
 writes, made once by the server and then answered from its cache with an ETag."""
 import concurrent.futures
 import json

@@ -1,5 +1,5 @@
 """The REST API against the real server: every endpoint's success path and its documented
-errors (api.md, issue 4)."""
+errors (api.md)."""
 import json
 import os
 import sys

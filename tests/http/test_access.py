@@ -1,4 +1,4 @@
-"""Safe defaults (api.md "Access", issue 7): the optional access token, the WebSocket's origin
+"""Safe defaults (api.md "Access"): the optional access token, the WebSocket's origin
 check, CORS only for the allow-list, and the security headers of every answer."""
 import base64
 import hashlib

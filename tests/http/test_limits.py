@@ -1,4 +1,4 @@
-"""The limits that hold under abuse (api.md "Limits", issue 7): each test crosses one, checks the
+"""The limits that hold under abuse (api.md "Limits"): each test crosses one, checks the
 documented answer, and checks that the server still serves a well-behaved client meanwhile."""
 import http.client
 import json

@@ -1,6 +1,6 @@
 """Serving and running: static files from web/ only (MIME types, no listing, no way out),
 the access log, presets kept across a restart, and the command line of `bopbop serve`
-(issue 4). The limits are test_limits.py's."""
+(api.md, its opening and "Everything else: the front end"). The limits are test_limits.py's."""
 import os
 import shutil
 import socket

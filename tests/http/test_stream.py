@@ -1,6 +1,6 @@
 """The WebSocket stream against the real server: the hello, state frames at the display rate,
 a gait change taken at the next step boundary, announcements, a client that never reads, and
-the close on stop (api.md "WebSocket", issue 4)."""
+the close on stop (api.md "WebSocket: /ws")."""
 import os
 import signal
 import sys
