@@ -3,13 +3,13 @@
 # loopback port, then runs wrk against GET /api/gait and POST /api/solve and the WebSocket load
 # client with 200 clients, one after the other, and stops the server.
 #   tests/load/server_bench.sh [BOPBOP] [SECONDS]
-# BOPBOP defaults to build/release/server/bopbop (ws_load is looked for beside it, in
-# ../tests/server/), SECONDS (each run) to 20. Needs wrk (Debian).
+# BOPBOP defaults to build/release/server/bopbop (ws_load is looked for in the same build tree,
+# in ../tests/load/), SECONDS (each run) to 20. Needs wrk (Debian).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bopbop=${1:-build/release/server/bopbop}
 seconds=${2:-20}
-ws_load=$(dirname "$bopbop")/../tests/server/ws_load
+ws_load=$(dirname "$bopbop")/../tests/load/ws_load
 work=$(mktemp -d)
 # The access log goes to a file, as it would in production: one line per request is part of the cost.
 "$bopbop" serve --port 0 --web tests/load --data "$work/data" > "$work/out" 2> "$work/access.log" &
