@@ -20,8 +20,8 @@ well-behaved WebSocket client, or RSS growth after the warm-up (see rss_verdict)
 
   tests/load/soak.py [--duration 600] [--clients 100] [--json summary.json]
 
-BOPBOP and WS_LOAD (environment) name the two programs, as in tests/server. Python 3
-standard library only."""
+BOPBOP and WS_LOAD (environment) name the two programs, as ctest sets them for every server test
+(tests/CMakeLists.txt). Python 3 standard library only."""
 import argparse
 import collections
 import http.client
