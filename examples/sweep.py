@@ -64,10 +64,12 @@ def print_table(parameter, results):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--url", default="http://127.0.0.1:8080", help="the server (default: %(default)s)")
-    parser.add_argument("--period", type=float, default=0.75, help="step period of the live gait, s (default: %(default)s)")
+    parser.add_argument("--period", type=float, default=0.75,
+                        help="step period of the live gait, s (default: %(default)s)")
     parser.add_argument("--sweep", choices=("step_length", "step_period"), default="step_length",
                         help="the parameter swept (default: %(default)s)")
-    parser.add_argument("--from", dest="start", type=float, default=0.15, help="first value, m or s (default: %(default)s)")
+    parser.add_argument("--from", dest="start", type=float, default=0.15,
+                        help="first value, m or s (default: %(default)s)")
     parser.add_argument("--to", type=float, default=0.25, help="last value, inclusive (default: %(default)s)")
     parser.add_argument("--step", type=float, default=0.01, help="spacing (default: %(default)s)")
     args = parser.parse_args()
@@ -76,7 +78,8 @@ def main():
     live = call(url, "PUT", "/api/gait", {"step_period": args.period})
     print("live gait: step period %.3f s, step length %.3f m, mean power %.2f W" % (
         live["gait"]["step_period"], live["gait"]["step_length"], live["summary"]["mean_power"]), file=sys.stderr)
-    job = call(url, "POST", "/api/sweeps", {"parameter": args.sweep, "from": args.start, "to": args.to, "step": args.step})
+    job = call(url, "POST", "/api/sweeps",
+               {"parameter": args.sweep, "from": args.start, "to": args.to, "step": args.step})
     print("sweep %s: %d gaits" % (job["id"], job["total"]), file=sys.stderr)
     done = wait_for(url, job["id"])
     if done["state"] != "done":

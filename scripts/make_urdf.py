@@ -200,11 +200,11 @@ class Body:
                   f"{self.text(HAT, 'segment_length_fraction_of_height')} H above the hip line "
                   f"(Fig. 4.1). COM placed so that pelvis + trunk have the HAT COM, "
                   f"{self.text(HAT, 'com_from_proximal_fraction_of_length')} of that length "
-                  f"above the hip line. Ixx = Iyy = m ({self.text(HAT, 'rg_about_com_fraction_of_length')} L_HAT)^2, the HAT radius of gyration "
+                  f"above the hip line. Ixx = Iyy = m "
+                  f"({self.text(HAT, 'rg_about_com_fraction_of_length')} L_HAT)^2, the HAT radius of gyration "
                   f"(approximation: the pelvis's share of it is ignored); Izz from a solid box "
                   f"{TRUNK_DEPTH} H x {TRUNK_WIDTH} H x trunk length (design choice); visual: that box.")
-        inertial = inertial_xml(m, (0, 0, self.trunk_com_z()), (i_pitch, i_pitch,
-                                                               box_inertia(m, size)[2]))
+        inertial = inertial_xml(m, (0, 0, self.trunk_com_z()), (i_pitch, i_pitch, box_inertia(m, size)[2]))
         return link_xml("trunk", source, inertial, box_xml("visual", (0, 0, size[2] / 2), size))
 
     # Leg segments: Winter's mass, COM and rg; the long-axis inertia from a box.
@@ -246,7 +246,8 @@ class Body:
                   f"centre, x = {ANKLE_FROM_HEEL} foot lengths, z = -0.5 ankle height (approximation: "
                   f"halfway along the malleolus to MT II line would be x = "
                   f"{fmt(0.5 * MALLEOLUS_TO_MT2)} foot lengths); Iyy = "
-                  f"m ({self.text(FOOT, 'rg_about_com_fraction_of_length')} l)^2 with the malleolus to MT II length l taken as {MALLEOLUS_TO_MT2} "
+                  f"m ({self.text(FOOT, 'rg_about_com_fraction_of_length')} l)^2 with the malleolus to MT II "
+                  f"length l taken as {MALLEOLUS_TO_MT2} "
                   f"foot lengths; Ixx, Izz from a solid box foot length x breadth x ankle height. "
                   f"Collision (the sole) and visual: a box foot length x breadth x "
                   f"{SOLE_THICKNESS} ankle height whose bottom face is the sole.")

@@ -29,7 +29,8 @@ def differences(served, written, where="$"):
         return ["%s: %r != %r" % (where, served, written)]
     if isinstance(written, dict):
         if not isinstance(served, dict) or served.keys() != written.keys():
-            return ["%s: keys %s != %s" % (where, sorted(served) if isinstance(served, dict) else served, sorted(written))]
+            served_keys = sorted(served) if isinstance(served, dict) else served
+            return ["%s: keys %s != %s" % (where, served_keys, sorted(written))]
         return [d for key in written for d in differences(served[key], written[key], "%s.%s" % (where, key))]
     if not isinstance(served, list) or len(served) != len(written):
         return ["%s: %d items != %d" % (where, len(served) if isinstance(served, list) else -1, len(written))]

@@ -71,7 +71,8 @@ class Writer(threading.Thread):
             if body != {"name": name, "gait": gait}:
                 self.failures.append("PUT %s answered %r for %r" % (name, body, gait))
         if status != expected:
-            self.failures.append("%s %s: %d, expected %d" % ("DELETE" if gait is None else "PUT", name, status, expected))
+            method = "DELETE" if gait is None else "PUT"
+            self.failures.append("%s %s: %d, expected %d" % (method, name, status, expected))
 
 
 class PresetDurability(unittest.TestCase):

@@ -90,7 +90,8 @@ class Rest(ServerTestCase):
         self.assertEqual(body["gait"]["step_period"], 0.75)
 
     def test_sweep_job_progress_then_results(self):
-        status, started = self.server.json("POST", "/api/sweeps", {"parameter": "step_length", "from": 0.15, "to": 0.25, "step": 0.05})
+        status, started = self.server.json("POST", "/api/sweeps",
+                                           {"parameter": "step_length", "from": 0.15, "to": 0.25, "step": 0.05})
         self.assertEqual(status, 202, started)
         self.assertEqual(started["total"], 3)
         job = self.wait_for_sweep(started["id"])
@@ -98,7 +99,8 @@ class Rest(ServerTestCase):
         self.assertEqual(job["done"], 3)
         self.assertEqual([round(r["gait"]["step_length"], 3) for r in job["results"]], [0.15, 0.2, 0.25])
         self.assertTrue(all(r["summary"]["converged"] for r in job["results"]))
-        status, headers, data = self.server.request("GET", "/api/sweeps/" + started["id"], headers={"Accept": "text/csv"})
+        status, headers, data = self.server.request("GET", "/api/sweeps/" + started["id"],
+                                                    headers={"Accept": "text/csv"})
         self.assertEqual(status, 200)
         self.assertTrue(headers["content-type"].startswith("text/csv"))
         rows = data.decode().splitlines()
@@ -176,7 +178,8 @@ class Rest(ServerTestCase):
         expected = {"/api/health": ["get"], "/api/model": ["get"], "/api/gait": ["get", "put"], "/api/solve": ["post"],
                     "/api/sweeps": ["get", "post"], "/api/sweeps/{id}": ["get", "delete"], "/api/sim": ["get", "put"],
                     "/api/sim/reset": ["post"], "/api/sim/push": ["post"], "/api/stats": ["get"],
-                    "/api/presets": ["get"], "/api/presets/{name}": ["get", "put", "delete"], "/api/openapi.json": ["get"]}
+                    "/api/presets": ["get"], "/api/presets/{name}": ["get", "put", "delete"],
+                    "/api/openapi.json": ["get"]}
         for path, methods in expected.items():
             for method in methods:
                 self.assertIn(method, doc["paths"].get(path, {}), path)
@@ -193,14 +196,17 @@ class Rest(ServerTestCase):
         self.assertError(self.server.json("PUT", "/api/gait"), 400, "malformed_json")
 
     def test_wrong_types(self):
-        self.assertError(self.server.json("PUT", "/api/gait", {"step_period": "fast"}), 400, "invalid_parameter", "step_period")
+        self.assertError(self.server.json("PUT", "/api/gait", {"step_period": "fast"}),
+                         400, "invalid_parameter", "step_period")
         self.assertError(self.server.json("PUT", "/api/gait", {"zmp_schedule": [{"until": "end", "x": 0}]}),
                          400, "invalid_parameter", "zmp_schedule[0].until")
         self.assertError(self.server.json("PUT", "/api/sim", {"paused": "yes"}), 400, "invalid_parameter", "paused")
-        self.assertError(self.server.json("POST", "/api/sim/push", {"force": 5, "duration": 0.1}), 400, "invalid_parameter", "force")
+        self.assertError(self.server.json("POST", "/api/sim/push", {"force": 5, "duration": 0.1}),
+                         400, "invalid_parameter", "force")
 
     def test_out_of_range_names_field_and_range(self):
-        error = self.assertError(self.server.json("PUT", "/api/gait", {"step_period": -1}), 400, "invalid_parameter", "step_period")
+        error = self.assertError(self.server.json("PUT", "/api/gait", {"step_period": -1}),
+                                 400, "invalid_parameter", "step_period")
         self.assertIn("between 0.5 and 1.2 s", error["message"])
         self.assertIn("-1", error["message"])
         error = self.assertError(self.server.json("PUT", "/api/sim", {"speed": 9}), 400, "invalid_parameter", "speed")
@@ -210,10 +216,12 @@ class Rest(ServerTestCase):
                          400, "invalid_parameter", "zmp_schedule[0].x")
 
     def test_unknown_fields_are_refused(self):
-        self.assertError(self.server.json("PUT", "/api/gait", {"step_period": 0.7, "speed": 1}), 400, "invalid_parameter", "speed")
+        self.assertError(self.server.json("PUT", "/api/gait", {"step_period": 0.7, "speed": 1}),
+                         400, "invalid_parameter", "speed")
         self.assertError(self.server.json("PUT", "/api/sim", {"pause": True}), 400, "invalid_parameter", "pause")
         self.assertError(self.server.json("POST", "/api/sim/reset", {"now": True}), 400, "invalid_parameter", "now")
-        self.assertError(self.server.json("POST", "/api/sweeps", {"parameter": "step_length", "from": 0.1, "to": 0.2, "step": 0.05, "x": 1}),
+        self.assertError(self.server.json("POST", "/api/sweeps",
+                                          {"parameter": "step_length", "from": 0.1, "to": 0.2, "step": 0.05, "x": 1}),
                          400, "invalid_parameter", "x")
         self.assertError(self.server.json("POST", "/api/solve?format=csv", {}), 400, "invalid_parameter", "format")
 
@@ -232,12 +240,13 @@ class Rest(ServerTestCase):
         self.assertError(self.server.json("POST", "/api/solve", INFEASIBLE), 422, "infeasible")
 
     def test_not_json_is_415(self):
-        self.assertError(self.server.json("PUT", "/api/gait", "step_period=0.7", {"Content-Type": "application/x-www-form-urlencoded"}),
-                         415, "unsupported_media_type")
+        form = {"Content-Type": "application/x-www-form-urlencoded"}
+        self.assertError(self.server.json("PUT", "/api/gait", "step_period=0.7", form), 415, "unsupported_media_type")
 
     def test_oversize_body_is_413(self):
         big = json.dumps({"step_period": 0.7, "pad": "x" * (65 * 1024)})
-        self.assertError(self.server.json("PUT", "/api/gait", big, {"Content-Type": "application/json"}), 413, "body_too_large")
+        self.assertError(self.server.json("PUT", "/api/gait", big, {"Content-Type": "application/json"}),
+                         413, "body_too_large")
         self.assertEqual(self.server.json("GET", "/api/health")[0], 200)
 
     def test_unknown_paths_are_404(self):
@@ -255,11 +264,14 @@ class Rest(ServerTestCase):
         self.assertError(self.server.json("POST", "/index.html"), 405, "method_not_allowed")
 
     def test_sweep_limits(self):
-        self.assertError(self.server.json("POST", "/api/sweeps", {"parameter": "step_period", "from": 0.5, "to": 1.2, "step": 0.0001}),
+        self.assertError(self.server.json("POST", "/api/sweeps",
+                                          {"parameter": "step_period", "from": 0.5, "to": 1.2, "step": 0.0001}),
                          400, "invalid_parameter", "step")
-        self.assertError(self.server.json("POST", "/api/sweeps", {"parameter": "step_period", "from": 0.1, "to": 1.0, "step": 0.1}),
+        self.assertError(self.server.json("POST", "/api/sweeps",
+                                          {"parameter": "step_period", "from": 0.1, "to": 1.0, "step": 0.1}),
                          400, "invalid_parameter", "from")
-        self.assertError(self.server.json("POST", "/api/sweeps", {"parameter": "speed", "from": 0.5, "to": 1.0, "step": 0.1}),
+        self.assertError(self.server.json("POST", "/api/sweeps",
+                                          {"parameter": "speed", "from": 0.5, "to": 1.0, "step": 0.1}),
                          400, "invalid_parameter", "parameter")
         self.assertError(self.server.json("POST", "/api/sweeps", {"parameter": "step_period", "from": 0.5}),
                          400, "invalid_parameter", "to")
@@ -279,7 +291,8 @@ class Rest(ServerTestCase):
         self.assertError(self.server.json("PUT", "/api/presets/bad.name", {}), 400, "invalid_parameter", "name")
         self.assertError(self.server.json("PUT", "/api/presets/" + "a" * 65, {}), 400, "invalid_parameter", "name")
         self.assertError(self.server.json("GET", "/api/presets/%2e%2e"), 400, "invalid_parameter", "name")
-        self.assertError(self.server.json("PUT", "/api/presets/ok", {"step_period": 3}), 400, "invalid_parameter", "step_period")
+        self.assertError(self.server.json("PUT", "/api/presets/ok", {"step_period": 3}),
+                         400, "invalid_parameter", "step_period")
 
 
 if __name__ == "__main__":

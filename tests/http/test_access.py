@@ -35,13 +35,16 @@ class Token(ServerTestCase):
         gait = self.server.json("GET", "/api/gait")[1]
         sim = self.server.json("GET", "/api/sim")[1]
         for method, path, body in [("PUT", "/api/gait", {"step_period": 0.9}), ("PUT", "/api/sim", {"paused": True}),
-                                   ("POST", "/api/sim/reset", None), ("POST", "/api/sim/push", {"force": [5, 0, 0], "duration": 0.1}),
+                                   ("POST", "/api/sim/reset", None),
+                                   ("POST", "/api/sim/push", {"force": [5, 0, 0], "duration": 0.1}),
                                    ("POST", "/api/solve", {}), ("PUT", "/api/presets/kept", {}),
                                    ("DELETE", "/api/presets/kept", None),
-                                   ("POST", "/api/sweeps", {"parameter": "step_period", "from": 0.6, "to": 0.7, "step": 0.05})]:
+                                   ("POST", "/api/sweeps",
+                                    {"parameter": "step_period", "from": 0.6, "to": 0.7, "step": 0.05})]:
             self.assertUnauthorized(method, path, body)
             self.assertUnauthorized(method, path, body, bearer("wrong-token-of-same-size"[: len(TOKEN)]))
-            self.assertUnauthorized(method, path, body, {"Authorization": "Basic " + base64.b64encode(TOKEN.encode()).decode()})
+            basic = "Basic " + base64.b64encode(TOKEN.encode()).decode()
+            self.assertUnauthorized(method, path, body, {"Authorization": basic})
         self.assertEqual(self.server.json("GET", "/api/gait")[1]["gait"], gait["gait"])
         self.assertFalse(self.server.json("GET", "/api/sim")[1]["paused"], sim)
         self.assertEqual(self.server.json("GET", "/api/presets")[1]["presets"], [])
@@ -49,11 +52,13 @@ class Token(ServerTestCase):
 
     def test_with_the_token_changes_are_taken(self):
         self.assertEqual(self.server.json("PUT", "/api/presets/kept", {"step_period": 0.8}, bearer(TOKEN))[0], 201)
-        self.assertEqual(self.server.json("DELETE", "/api/presets/kept", None, {"authorization": "bearer " + TOKEN})[0], 204)
+        lower_case = {"authorization": "bearer " + TOKEN}
+        self.assertEqual(self.server.json("DELETE", "/api/presets/kept", None, lower_case)[0], 204)
         self.assertEqual(self.server.json("POST", "/api/solve", {}, bearer(TOKEN))[0], 200)
 
     def test_reading_and_watching_stay_open(self):
-        for path in ["/api/health", "/api/model", "/api/gait", "/api/sim", "/api/stats", "/api/presets", "/api/openapi.json", "/"]:
+        for path in ["/api/health", "/api/model", "/api/gait", "/api/sim", "/api/stats", "/api/presets",
+                     "/api/openapi.json", "/"]:
             self.assertEqual(self.server.request("GET", path)[0], 200, path)
         ws = self.server.websocket()
         try:
@@ -77,7 +82,8 @@ class TokenFromTheEnvironment(unittest.TestCase):
 
     def test_a_token_too_short_or_with_spaces_is_refused_at_start(self):
         for token in ["short", "has a space in it"]:
-            result = subprocess.run([BOPBOP, "serve", "--port", "0", "--token", token], capture_output=True, text=True, timeout=30)
+            result = subprocess.run([BOPBOP, "serve", "--port", "0", "--token", token],
+                                    capture_output=True, text=True, timeout=30)
             self.assertEqual(result.returncode, 2)
             self.assertIn("--token", result.stderr)
             self.assertIn("8 to 256", result.stderr)
@@ -99,7 +105,8 @@ class SameOriginByDefault(ServerTestCase):
     def test_the_websocket_takes_its_own_page_and_non_browsers_only(self):
         own = "http://127.0.0.1:%d" % self.server.port
         self.assertEqual(upgrade(self.server, own), 101)
-        self.assertEqual(upgrade(self.server, "https://bopbop.lab:443", host="bopbop.lab:443"), 101)  # behind a TLS proxy
+        # Behind a TLS proxy:
+        self.assertEqual(upgrade(self.server, "https://bopbop.lab:443", host="bopbop.lab:443"), 101)
         self.assertEqual(upgrade(self.server), 101)  # no Origin: not a browser
         self.assertEqual(upgrade(self.server, ELSEWHERE), 403)
         self.assertEqual(upgrade(self.server, "http://127.0.0.1:%d" % (self.server.port + 1)), 403)
@@ -125,7 +132,8 @@ class AllowList(ServerTestCase):
 
     def test_the_preflight_allows_the_token_header(self):
         status, headers, _ = self.server.request("OPTIONS", "/api/gait", headers={
-            "Origin": ELSEWHERE, "Access-Control-Request-Method": "PUT", "Access-Control-Request-Headers": "authorization"})
+            "Origin": ELSEWHERE, "Access-Control-Request-Method": "PUT",
+            "Access-Control-Request-Headers": "authorization"})
         self.assertEqual(status, 204)
         self.assertEqual(headers["access-control-allow-origin"], ELSEWHERE)
         self.assertIn("PUT", headers["access-control-allow-methods"])

@@ -40,7 +40,8 @@ class Sizes(ServerTestCase):
     server_options = {"extra": ["--max-connections", "3"]}
 
     def test_header_over_8_kib_is_431(self):
-        answer = raw_request(self.server.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nX-Big: %s\r\n\r\n" % ("a" * 9000))
+        answer = raw_request(self.server.port,
+                             "GET /api/health HTTP/1.1\r\nHost: x\r\nX-Big: %s\r\n\r\n" % ("a" * 9000))
         self.assertEqual(status_of(answer), 431)
         self.assertIn(b"header_too_large", answer)
         still_served(self, self.server)
@@ -48,8 +49,9 @@ class Sizes(ServerTestCase):
     def test_chunked_body_over_64_kib_is_413(self):
         chunk = b"x" * 4096
         body = b"".join(b"%x\r\n%s\r\n" % (len(chunk), chunk) for _ in range(17)) + b"0\r\n\r\n"
-        answer = raw_request(self.server.port, b"PUT /api/gait HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                                               b"Transfer-Encoding: chunked\r\n\r\n" + body)
+        answer = raw_request(self.server.port,
+                             b"PUT /api/gait HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                             b"Transfer-Encoding: chunked\r\n\r\n" + body)
         self.assertEqual(status_of(answer), 413)
         still_served(self, self.server)
 
@@ -112,7 +114,8 @@ class SlowClients(ServerTestCase):
 
     def test_a_body_trickled_a_byte_at_a_time_is_cut(self):
         with socket.create_connection(("127.0.0.1", self.server.port)) as sock:
-            sock.sendall(b"PUT /api/gait HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 1000\r\n\r\n")
+            sock.sendall(b"PUT /api/gait HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                         b"Content-Length: 1000\r\n\r\n")
             started, gone = time.monotonic(), None
             while time.monotonic() - started < 4 * IDLE:
                 time.sleep(0.25)
@@ -171,8 +174,8 @@ class Work(ServerTestCase):
             self.server.request("DELETE", "/api/sweeps/" + job_id)
 
     def test_a_sweep_past_the_point_cap_is_400_naming_step(self):
-        status, body = self.server.json("POST", "/api/sweeps", {"parameter": "step_length", "from": 0.05, "to": 0.34,
-                                                                 "step": 0.001})
+        status, body = self.server.json("POST", "/api/sweeps",
+                                        {"parameter": "step_length", "from": 0.05, "to": 0.34, "step": 0.001})
         self.assertEqual(status, 400)
         self.assertEqual(body["error"]["field"], "step")
         self.assertIn("200", body["error"]["message"])

@@ -30,7 +30,8 @@ class StaticFiles(unittest.TestCase):
 
     def test_files_with_their_mime_types(self):
         for path, mime in (("/", "text/html"), ("/index.html", "text/html"), ("/style.css", "text/css"),
-                           ("/app.js", "text/javascript"), ("/sub/data.json", "application/json"), ("/sub/", "text/html")):
+                           ("/app.js", "text/javascript"), ("/sub/data.json", "application/json"),
+                           ("/sub/", "text/html")):
             status, headers, _ = self.server.request("GET", path)
             self.assertEqual(status, 200, path)
             self.assertTrue(headers["content-type"].startswith(mime), (path, headers["content-type"]))
@@ -63,10 +64,11 @@ class AccessLog(ServerTestCase):
         self.server.request("GET", "/api/nothing-here")
         time.sleep(0.1)
         lines = self.server.stderr().splitlines()
-        health = [l for l in lines if "GET /api/health?probe=log 200 " in l]
+        health = [line for line in lines if "GET /api/health?probe=log 200 " in line]
         self.assertEqual(len(health), 1, lines[-5:])
-        self.assertRegex(health[0], r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z GET /api/health\?probe=log 200 [0-9.]+ms \d+B$")
-        self.assertTrue(any("GET /api/nothing-here 404 " in l for l in lines))
+        self.assertRegex(health[0],
+                         r"^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z GET /api/health\?probe=log 200 [0-9.]+ms \d+B$")
+        self.assertTrue(any("GET /api/nothing-here 404 " in line for line in lines))
 
 
 class Presets(unittest.TestCase):
@@ -103,7 +105,8 @@ class CommandLine(unittest.TestCase):
     def test_help_lists_every_flag_with_its_default(self):
         result = self.run_bopbop("--help")
         self.assertEqual(result.returncode, 0)
-        for flag in ("--host ADDRESS", "--port PORT", "--web DIR", "--models DIR", "--data DIR", "--max-connections N", "--threads N"):
+        for flag in ("--host ADDRESS", "--port PORT", "--web DIR", "--models DIR", "--data DIR", "--max-connections N",
+                     "--threads N"):
             self.assertIn(flag, result.stdout)
         self.assertIn("(default: 127.0.0.1)", result.stdout)
         self.assertIn("(default: 8080)", result.stdout)

@@ -43,7 +43,8 @@ class Stream(ServerTestCase):
         self.assertGreater(rate, 48)  # 60 Hz within 20 %: the machine may be busy with other tests
         self.assertLess(rate, 72)
         frame = frames[-1][1]
-        for key in ("time", "step", "support_foot", "q", "links", "zmp", "com", "pen", "power", "joint_power", "tipping"):
+        for key in ("time", "step", "support_foot", "q", "links", "zmp", "com", "pen", "power", "joint_power",
+                    "tipping"):
             self.assertIn(key, frame)
         self.assertEqual(set(frame["links"]), set(hello["links"]))
         self.assertEqual(len(frame["links"]["trunk"]["orientation"]), 4)
@@ -93,10 +94,12 @@ class Stream(ServerTestCase):
         ws = self.server.websocket()
         try:
             ws.recv_json()
-            status, started = self.server.json("POST", "/api/sweeps", {"parameter": "step_length", "from": 0.1, "to": 0.3, "step": 0.01})
+            status, started = self.server.json("POST", "/api/sweeps",
+                                               {"parameter": "step_length", "from": 0.1, "to": 0.3, "step": 0.01})
             self.assertEqual(status, 202)
-            self.assertEqual(self.server.json("PUT", "/api/gait", {"zmp_schedule": [{"until": 1, "x": 0.076, "y": -0.0275}],
-                                                                   "step_period": 0.5, "step_length": 0.34})[0], 422)
+            self.assertEqual(self.server.json("PUT", "/api/gait",
+                                              {"zmp_schedule": [{"until": 1, "x": 0.076, "y": -0.0275}],
+                                               "step_period": 0.5, "step_length": 0.34})[0], 422)
             sweeps, errors = [], []
             end = time.monotonic() + 30
             while time.monotonic() < end and not (sweeps and sweeps[-1]["state"] == "done" and errors):

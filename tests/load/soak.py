@@ -104,7 +104,8 @@ class RestClient(Paced):
         got, data = self.call(method, path, body)
         self.record.count("rest %s" % method)
         if got != status:
-            self.record.error("rest: unexpected status", "%s %s: %d, expected %d: %r" % (method, path, got, status, data[:200]))
+            self.record.error("rest: unexpected status",
+                              "%s %s: %d, expected %d: %r" % (method, path, got, status, data[:200]))
         return data
 
     def once(self):
@@ -135,7 +136,8 @@ class RestClient(Paced):
             self.expect("DELETE", path, 204)
             self.presets[name] = None
         else:
-            body = {"step_period": round(self.rng.uniform(0.5, 1.2), 3), "step_length": round(self.rng.uniform(0.05, 0.34), 3)}
+            body = {"step_period": round(self.rng.uniform(0.5, 1.2), 3),  # the accepted ranges (api.md "PUT /api/gait")
+                    "step_length": round(self.rng.uniform(0.05, 0.34), 3)}
             answer = json.loads(self.expect("PUT", path, 201 if gait is None else 200, body))
             self.presets[name] = answer.get("gait")
 
@@ -183,7 +185,9 @@ def request_bytes(method, path, body=b"", headers=()):
 
 def bad_http_requests():
     """(kind, bytes to send, the statuses it may get: None is a close without an answer)."""
-    json_put = lambda path, text: request_bytes("PUT", path, text.encode())  # noqa: E731
+    def json_put(path, text):
+        return request_bytes("PUT", path, text.encode())
+
     return [
         ("malformed json", json_put("/api/gait", '{"step_period": '), {400}),
         ("json not an object", json_put("/api/gait", "[1, 2]"), {400}),
@@ -263,7 +267,8 @@ class BadClient(Paced):
         self.record.count("bad: " + kind)
         status = raw_exchange(self.port, data)
         if status not in allowed:
-            self.record.error("bad: unexpected answer", "%s: %s, expected one of %s" % (kind, status, sorted(allowed, key=str)))
+            self.record.error("bad: unexpected answer",
+                              "%s: %s, expected one of %s" % (kind, status, sorted(allowed, key=str)))
 
 
 def reset_on_close(sock):
@@ -401,18 +406,21 @@ def summarize(args, record, samples, elapsed, ws_status, ws_out, ws_err, stats, 
 
 
 def print_summary(s):
-    print("soak: %.0f s, %d WebSocket clients, %d requests (%.0f/s)" % (s["duration"], s["clients"], s["requests"], s["requests_per_s"]))
+    print("soak: %.0f s, %d WebSocket clients, %d requests (%.0f/s)"
+          % (s["duration"], s["clients"], s["requests"], s["requests_per_s"]))
     ws = s["websocket"]
     if ws:
         rates = ws["frames_per_client_per_s"]
         print("  frames/s per client  min %.2f, mean %.2f, max %.2f; %d lost at %d clients; server dropped %d"
-              % (rates["min"], rates["mean"], rates["max"], ws["frames_lost"], ws["clients_losing_frames"], ws["frames_dropped"]))
+              % (rates["min"], rates["mean"], rates["max"],
+                 ws["frames_lost"], ws["clients_losing_frames"], ws["frames_dropped"]))
     rss = s["rss_kib"]
     if rss:
         print("  RSS (MiB)            start %.1f, after warm-up %.1f, end %.1f, max %.1f (growth %.2f, allowed %.2f)"
               % tuple(rss[k] / KIB for k in ("start", "warm", "end", "max", "growth", "allowed_growth")))
     if s["sim"]:
-        print("  walk                 step %d, tipping %s; director overruns %s" % (s["sim"]["step"], s["sim"]["tipping"], s["director_overruns"]))
+        print("  walk                 step %d, tipping %s; director overruns %s"
+              % (s["sim"]["step"], s["sim"]["tipping"], s["director_overruns"]))
     for kind, n in s["by_kind"].items():
         print("  %-36s %d" % (kind, n))
     for message, n in s["server_messages"].items():
@@ -425,13 +433,18 @@ def print_summary(s):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--duration", type=float, default=600, help="seconds (default 600)")
-    parser.add_argument("--warmup", type=float, help="seconds before RSS must stay flat (default a quarter of the duration)")
+    parser.add_argument("--warmup", type=float,
+                        help="seconds before RSS must stay flat (default a quarter of the duration)")
     parser.add_argument("--clients", type=int, default=100, help="well-behaved WebSocket clients (default 100)")
-    parser.add_argument("--rest-rate", type=float, default=200, help="well-behaved REST requests per second (default 200)")
+    parser.add_argument("--rest-rate", type=float, default=200,
+                        help="well-behaved REST requests per second (default 200)")
     parser.add_argument("--bad-rate", type=float, default=10, help="bad requests per second (default 10)")
-    parser.add_argument("--quit-rate", type=float, default=10, help="clients going away mid-way per second (default 10)")
-    parser.add_argument("--rss-margin-mib", type=float, default=2, help="RSS growth allowed after warm-up, MiB (default 2)")
-    parser.add_argument("--rss-margin-percent", type=float, default=10, help="or this much of the RSS if more (default 10)")
+    parser.add_argument("--quit-rate", type=float, default=10,
+                        help="clients going away mid-way per second (default 10)")
+    parser.add_argument("--rss-margin-mib", type=float, default=2,
+                        help="RSS growth allowed after warm-up, MiB (default 2)")
+    parser.add_argument("--rss-margin-percent", type=float, default=10,
+                        help="or this much of the RSS if more (default 10)")
     parser.add_argument("--json", help="write the summary there as JSON")
     parser.add_argument("--ws-load", default=os.environ.get("WS_LOAD", "ws_load"), help="the WebSocket load client")
     args = parser.parse_args()
