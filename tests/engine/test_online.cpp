@@ -1,4 +1,4 @@
-// The online stage (engine/online.hpp, forward_dynamics.hpp): forward dynamics against the
+// The online stage (engine/motion_coordinator.hpp, forward_dynamics.hpp): forward dynamics against the
 // independent Newton-Euler pass and against energy conservation, the open loop against the solved
 // step and the physics of its divergence, the tracking feedback over many steps, pushes, step
 // boundaries and gait changes.
