@@ -29,7 +29,7 @@ constexpr double kLargestMovePerFrame = 0.05;
 constexpr double kRecoveredPush = 10.0;  // N, for 0.1 s: half the 20 N that is recovered
 constexpr double kTippingPush = 80.0;    // N, for 0.3 s: twice the 40 N that tips, for three times as long
 
-std::shared_ptr<const Solution> solved(GaitParameters gait = {}) {
+std::shared_ptr<const Solution> solved(const GaitParameters& gait = {}) {
   SolveOptions options;
   options.rate = DirectorRates{}.motion;  // samples at the motion rate, as `bopbop walk` solves
   return std::make_shared<const Solution>(solve_gait(robot().model, robot().human, gait, options));

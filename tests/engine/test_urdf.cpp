@@ -48,7 +48,7 @@ std::string edited(std::string text, const std::string& from, const std::string&
 
 // A file of this process's own (ctest runs every test as a process of its own, maybe at once).
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path =
+  std::string path =
       ::testing::TempDir() + "bopbop_" + name + "_" + std::to_string(::getpid()) + ".urdf";
   std::ofstream(path, std::ios::binary) << text;
   return path;
@@ -353,14 +353,14 @@ double max_difference(const Pose& a, const Pose& b) {
   return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
 }
 
-class urdfSupportTree : public ::testing::TestWithParam<Side> {
+class UrdfSupportTree : public ::testing::TestWithParam<Side> {
  protected:
   const Model& m = bopbop();
   const SupportTree& tree = m.support_tree(GetParam());
   const int foot = m.foot[static_cast<int>(GetParam())];
 };
 
-TEST_P(urdfSupportTree, OrderAndActuatedIndices) {
+TEST_P(UrdfSupportTree, OrderAndActuatedIndices) {
   const Side support = GetParam(), swing = other(support);
   EXPECT_EQ(tree.support, support);
   const std::array<int, kDof> expected = {-1, -1, ankle_of(support), knee_of(support),
@@ -405,14 +405,14 @@ void expect_tree_moves_links_as_the_urdf(const Model& m, Side support) {
   }
 }
 
-TEST_P(urdfSupportTree, ForwardKinematicsEqualsTheUrdfChain) {
+TEST_P(UrdfSupportTree, ForwardKinematicsEqualsTheUrdfChain) {
   expect_tree_moves_links_as_the_urdf(bopbop(), GetParam());
   expect_tree_moves_links_as_the_urdf(rotated_bopbop(), GetParam());
 }
 
 // Zero angles: the support sole centre at the origin, the foot flat, the pelvis at hip-line
 // height (thigh + shank + ankle height) above the support ankle, half the hip width inwards.
-TEST_P(urdfSupportTree, StandingAtZeroAngles) {
+TEST_P(UrdfSupportTree, StandingAtZeroAngles) {
   const Side support = GetParam();
   const std::vector<Pose> pose = tree_link_poses(m, tree, TreeQ{});
   const Vec3 sole_centre(m.sole.centre.x(), lateral_sign(support) * m.sole.centre.y(),
@@ -430,7 +430,7 @@ TEST_P(urdfSupportTree, StandingAtZeroAngles) {
   EXPECT_NEAR(ankle.z(), kAnkleHeight * H, kTight);
 }
 
-TEST_P(urdfSupportTree, BodyMassesSumToTheTotal) {
+TEST_P(UrdfSupportTree, BodyMassesSumToTheTotal) {
   double mass = 0.0;
   for (const TreeBody& body : tree.body) mass += body.inertia.mass;
   EXPECT_NEAR(mass, stated().mass, 1e-9 * stated().mass);
@@ -478,19 +478,19 @@ void expect_tree_inertia_is_the_links(const Model& m, Side support) {
   EXPECT_LT((a.inertia - b.inertia).cwiseAbs().maxCoeff(), kTight);
 }
 
-TEST_P(urdfSupportTree, BodyInertiasAreTheLinksMoved) {
+TEST_P(UrdfSupportTree, BodyInertiasAreTheLinksMoved) {
   expect_tree_inertia_is_the_links(bopbop(), GetParam());
   expect_tree_inertia_is_the_links(rotated_bopbop(), GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(urdfBothFeet, urdfSupportTree,
+INSTANTIATE_TEST_SUITE_P(urdfBothFeet, UrdfSupportTree,
                          ::testing::Values(Side::right, Side::left),
                          [](const auto& side) { return std::string(side_name(side.param)); });
 
 // ------------------------------------------------------------------------- bad URDFs
 
 // The committed URDF with one edit, written to the test's own temporary file.
-class urdfErrors : public ::testing::Test {
+class UrdfErrors : public ::testing::Test {
  protected:
   std::string text = read_text(kUrdf);
   std::string path;
@@ -526,12 +526,12 @@ class urdfErrors : public ::testing::Test {
 #define EXPECT_CONTAINS(haystack, needle) \
   EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
 
-TEST_F(urdfErrors, TheUnchangedCopyLoads) {
+TEST_F(UrdfErrors, TheUnchangedCopyLoads) {
   path = write_temp("unchanged", text);
   EXPECT_NO_THROW(load_model(path));
 }
 
-TEST_F(urdfErrors, MissingFileNamesThePath) {
+TEST_F(UrdfErrors, MissingFileNamesThePath) {
   path = ::testing::TempDir() + "no_such_dir/bopbop.urdf";
   try {
     load_model(path);
@@ -541,7 +541,7 @@ TEST_F(urdfErrors, MissingFileNamesThePath) {
   }
 }
 
-TEST_F(urdfErrors, MalformedXmlSaysWhere) {
+TEST_F(UrdfErrors, MalformedXmlSaysWhere) {
   text.resize(text.size() / 2);
   const std::string message = error();
   EXPECT_CONTAINS(message, path + ": malformed XML at line");
@@ -549,7 +549,7 @@ TEST_F(urdfErrors, MalformedXmlSaysWhere) {
 
 // A removed joint leaves its child a second root, which urdfdom refuses; the message still
 // names every missing joint.
-TEST_F(urdfErrors, RemovedAndRenamedJointsAreNamed) {
+TEST_F(UrdfErrors, RemovedAndRenamedJointsAreNamed) {
   erase("<joint name=\"left_knee_pitch\"", "</joint>");
   replace("name=\"waist_roll\"", "name=\"waist_yaw\"");
   const std::string message = error();
@@ -558,60 +558,60 @@ TEST_F(urdfErrors, RemovedAndRenamedJointsAreNamed) {
                            "right_ankle_pitch, right_knee_pitch, right_hip_pitch");
 }
 
-TEST_F(urdfErrors, RenamedJointIsMissingAndUnexpected) {
+TEST_F(UrdfErrors, RenamedJointIsMissingAndUnexpected) {
   replace("name=\"waist_roll\"", "name=\"waist_yaw\"");
   const std::string message = error();
   EXPECT_CONTAINS(message, "missing joint(s) waist_roll;");
   EXPECT_CONTAINS(message, "unexpected joint(s) waist_yaw");
 }
 
-TEST_F(urdfErrors, PrismaticJointIsNamed) {
+TEST_F(UrdfErrors, PrismaticJointIsNamed) {
   replace("<joint name=\"left_hip_pitch\" type=\"revolute\">",
           "<joint name=\"left_hip_pitch\" type=\"prismatic\">");
   EXPECT_CONTAINS(error(), "left_hip_pitch is prismatic, BopBop needs a revolute joint");
 }
 
-TEST_F(urdfErrors, KneeOnTheOtherSidesThighIsNamed) {
+TEST_F(UrdfErrors, KneeOnTheOtherSidesThighIsNamed) {
   replace("<parent link=\"right_thigh\"/>", "<parent link=\"left_thigh\"/>");
   EXPECT_CONTAINS(error(), "right_knee_pitch hangs from left_thigh; BopBop needs it on "
                            "right_thigh (right_hip_pitch's child)");
 }
 
-TEST_F(urdfErrors, MissingPenIsNamed) {
+TEST_F(UrdfErrors, MissingPenIsNamed) {
   erase("<joint name=\"pen_joint\"", "</joint>");
   replace("<link name=\"pen\"/>", "");
   EXPECT_CONTAINS(error(), "no link \"pen\"");
 }
 
-TEST_F(urdfErrors, FootWithoutCollisionIsNamed) {
+TEST_F(UrdfErrors, FootWithoutCollisionIsNamed) {
   erase("<collision>", "</collision>", "<link name=\"right_foot\">");
   EXPECT_CONTAINS(error(), "right_foot (right_ankle_pitch's child) needs one collision box");
 }
 
-TEST_F(urdfErrors, LopsidedLegsAreNamed) {
+TEST_F(UrdfErrors, LopsidedLegsAreNamed) {
   replace("<origin xyz=\"0 ", "<origin xyz=\"0.01 ", "<joint name=\"right_ankle_pitch\"");
   EXPECT_CONTAINS(error(), "left_ankle_pitch is not the mirror image of right_ankle_pitch");
 }
 
-TEST_F(urdfErrors, NegativeMassIsNamed) {
+TEST_F(UrdfErrors, NegativeMassIsNamed) {
   // The trunk's mass in the file: (HAT 0.678 - pelvis 0.142) of the 30 kg body.
   replace("<mass value=\"16.08\"/>", "<mass value=\"-16.08\"/>");
   EXPECT_CONTAINS(error(), "link trunk has a negative mass, -16.08 kg");
 }
 
-TEST_F(urdfErrors, ReversedLimitsAreNamed) {
+TEST_F(UrdfErrors, ReversedLimitsAreNamed) {
   // The waist pitch's limits in the file, swapped.
   replace("lower=\"-0.9\" upper=\"0.9\"", "lower=\"0.9\" upper=\"-0.9\"", "<joint name=\"waist_pitch\"");
   EXPECT_CONTAINS(error(), "waist_pitch has its lower limit 0.9 rad above its upper limit -0.9 rad");
 }
 
 // urdfdom would keep such a tree as a cycle of owning pointers and never free it.
-TEST_F(urdfErrors, ALoopOfJointsIsRefusedBeforeUrdfdomReadsIt) {
+TEST_F(UrdfErrors, ALoopOfJointsIsRefusedBeforeUrdfdomReadsIt) {
   replace("<parent link=\"right_thigh\"/>", "<parent link=\"right_shank\"/>", "<joint name=\"right_knee_pitch\"");
   EXPECT_CONTAINS(error(), "the joints make a loop through link right_shank");
 }
 
-TEST_F(urdfErrors, MissingBodyLineIsNamed) {
+TEST_F(UrdfErrors, MissingBodyLineIsNamed) {
   replace("bopbop-body:", "body:");
   EXPECT_CONTAINS(error(), "no line \"bopbop-body:");
 }

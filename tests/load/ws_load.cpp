@@ -213,6 +213,7 @@ int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
     std::vector<Client> clients;
+    clients.reserve(static_cast<std::size_t>(o.clients));
     for (int i = 0; i < o.clients; ++i) clients.emplace_back(o);
     const int epoll = epoll_create1(0);
     for (std::size_t i = 0; i < clients.size(); ++i) {
