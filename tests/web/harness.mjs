@@ -141,7 +141,7 @@ export async function pixelTools(context) {
   return {
     // {differing, total}: pixels whose colour moved by more than 30 (sum over r, g, b).
     differ: (a, b) => page.evaluate(async ([pa, pb]) => {
-      const [da, db] = await Promise.all([decode(pa), decode(pb)]);
+      const [da, db] = await Promise.all([globalThis.decode(pa), globalThis.decode(pb)]);
       let differing = 0;
       for (let i = 0; i < da.length; i += 4) {
         if (Math.abs(da[i] - db[i]) + Math.abs(da[i + 1] - db[i + 1]) + Math.abs(da[i + 2] - db[i + 2]) > 30) differing += 1;
@@ -150,7 +150,7 @@ export async function pixelTools(context) {
     }, [a.toString('base64'), b.toString('base64')]),
     // Pixels of the trunk's saturated blue, which nothing else in the scene has in quantity.
     trunkPixels: (png) => page.evaluate(async (base64) => {
-      const data = await decode(base64);
+      const data = await globalThis.decode(base64);
       let count = 0;
       for (let i = 0; i < data.length; i += 4) {
         const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
