@@ -1,5 +1,6 @@
-// BopBop's page: fetches the model and the live gait, builds the view and the controls, then
-// draws what the WebSocket stream sends. Each module has one job; this one only wires them.
+// BopBop's page: connects the stream, fetches the model and the live gait, builds the view and
+// the controls, then draws what the stream sends. Each module has one job; this one only wires
+// them, in the steps that start() at the bottom names.
 import * as api from './api.js';
 import { PaperFigures, Sweep } from './analysis.js';
 import { CameraRig } from './cameras.js';
@@ -24,11 +25,43 @@ const metrics = new Metrics();
 // The page's diagnostic handle, for the browser tests and for a person in the console.
 globalThis.bopbop = Object.freeze({ metrics: () => metrics.summary() });
 
-// Until the server answers: retry with backoff rather than leave a dead page.
+// The server's session, named by the stream's hello: another id than the last one is a
+// restarted server.
+class ServerSession {
+  constructor() {
+    this.id = null;  // none before the first hello
+  }
+
+  // Takes the session id of `hello`; true when it is not the one before (the first is no restart).
+  restartedBy(hello) {
+    const restarted = this.id !== null && hello.session !== this.id;
+    this.id = hello.session;
+    return restarted;
+  }
+}
+
+// The stream connects first, while the page is built. Until wireStream gives it the page's
+// handlers, frames are not drawn (the next one is 17 ms behind) and a hello only sets the
+// session, so that a later one tells a restart.
+function connectStream() {
+  const session = new ServerSession();
+  const client = new StreamClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`)
+    .onStatus((state, detail) => {
+      if (state === 'open') metrics.mark('stream-open');
+      connection.show(state, detail);
+    })
+    .on('hello', (hello) => session.restartedBy(hello));
+  client.connect();
+  return { client, session };
+}
+
+// {model, openapi, liveGait}. Until the server answers: retry with backoff rather than leave a
+// dead page.
 async function fetchStartup() {
   for (let delay = 500; ; delay = Math.min(2 * delay, 5000)) {
     try {
-      return await Promise.all([api.get('/api/model'), api.get('/api/openapi.json'), api.get('/api/gait')]);
+      const [model, openapi, liveGait] = await Promise.all([api.get('/api/model'), api.get('/api/openapi.json'), api.get('/api/gait')]);
+      return { model, openapi, liveGait };
     } catch (error) {
       connection.show('failed', `${error.message}; retrying`);
       await new Promise((resolve) => setTimeout(resolve, delay));
@@ -37,149 +70,172 @@ async function fetchStartup() {
 }
 
 // The HUD over the 3D view; it writes text only when the text changes.
-function hud() {
-  const fields = { time: $('hud-time'), step: $('hud-step'), support: $('hud-support'), speed: $('hud-speed') };
-  const tipping = $('tipping');
-  const last = {};
-  const set = (key, text) => {
-    if (last[key] !== text) fields[key].textContent = last[key] = text;
-  };
-  return (frame) => {
-    set('time', frame.time.toFixed(2));
-    set('step', String(frame.step));
-    set('support', frame.support_foot);
-    set('speed', String(frame.speed));
-    if (tipping.hidden !== frame.tipping) return;
-    tipping.hidden = !frame.tipping;
-    // The frame says that it tips; the simulation's status says why.
-    if (frame.tipping) {
-      api.get('/api/sim').then((sim) => {
-        if (sim.tipping_reason) tipping.textContent = `BopBop is falling: ${sim.tipping_reason}. Reset to walk again.`;
-      }).catch(() => {});
-    }
-  };
+class Hud {
+  constructor() {
+    this.fields = { time: $('hud-time'), step: $('hud-step'), support: $('hud-support'), speed: $('hud-speed') };
+    this.tipping = $('tipping');
+    this.shown = {};
+  }
+
+  set(key, text) {
+    if (this.shown[key] !== text) this.fields[key].textContent = this.shown[key] = text;
+  }
+
+  show(frame) {
+    this.set('time', frame.time.toFixed(2));
+    this.set('step', String(frame.step));
+    this.set('support', frame.support_foot);
+    this.set('speed', String(frame.speed));
+    if (this.tipping.hidden !== frame.tipping) return;
+    this.tipping.hidden = !frame.tipping;
+    if (frame.tipping) this.explainTipping();
+  }
+
+  // The frame says that it tips; the simulation's status says why.
+  explainTipping() {
+    api.get('/api/sim').then((sim) => {
+      if (sim.tipping_reason) this.tipping.textContent = `BopBop is falling: ${sim.tipping_reason}. Reset to walk again.`;
+    }).catch(() => {});
+  }
 }
 
-async function start() {
-  // The stream connects while the page is built. Frames that come before their handler exists
-  // are not drawn (the next one is 17 ms behind); the hello is kept, to tell a restart later.
-  let session = null;
-  let onHello = () => {};  // replaced once the page is built
-  const client = new StreamClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`)
-    .onStatus((state, detail) => {
-      if (state === 'open') metrics.mark('stream-open');
-      connection.show(state, detail);
-    })
-    .on('hello', (hello) => {
-      const restarted = session !== null && hello.session !== session;
-      session = hello.session;
-      onHello(restarted);
-    });
-  client.connect();
-  metrics.mark('modules');
-  const [model, openapi, liveGait] = await fetchStartup();
-  metrics.mark('fetched');
-
-  const viewer = new Viewer($('scene'));
-  viewer.init();
-  metrics.mark('renderer');
-  const robot = new Robot(model);
-  const marks = new GroundMarks(model, robot);
-  viewer.scene.add(robot.root, marks.group);
-  viewer.prepare().catch(() => {});  // only a head start: the first draw compiles what is left
+// The camera rig and its buttons in the header, which show the mode in force.
+function buildCameras(viewer) {
   const cameras = new CameraRig(viewer.camera, viewer.canvas, () => viewer.requestRender());
-  const cameraButtons = [...document.querySelectorAll('[data-camera]')];
-  for (const button of cameraButtons) button.addEventListener('click', () => cameras.setMode(button.dataset.camera));
+  const buttons = [...document.querySelectorAll('[data-camera]')];
+  for (const button of buttons) button.addEventListener('click', () => cameras.setMode(button.dataset.camera));
   cameras.onModeChange((mode) => {
-    for (const button of cameraButtons) button.setAttribute('aria-pressed', String(button.dataset.camera === mode));
+    for (const button of buttons) button.setAttribute('aria-pressed', String(button.dataset.camera === mode));
     viewer.requestRender();
   });
+  return cameras;
+}
 
-  const plots = new LivePlots($('plot-total'), $('plot-joints'), model.joints.map((j) => j.name));
-  const summary = new GaitSummary($('summary-list'), $('summary-pending'));
-  let walkingPeriod = liveGait.gait.step_period;
-  const gaitControls = new GaitControls($('gait-form'), model, openapi, (rows) => marks.setSchedule(rows, walkingPeriod));
-  const presets = new Presets($('presets'), gaitControls);
-  const sim = new SimControls($('sim'), openapi);
-  const paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
-  const sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
-  const tabs = new Tabs(document.querySelector('.tabs'), (panel) => {
-    viewer.onWindowResize();
-    if (panel === 'analysis') paperFigures.show();
-  });
+// What the Live tab draws from the state frames: the 3D view (robot, ground marks, cameras), the
+// HUD and the live plots. draw(frame) takes a frame in; the view draws at its next animation frame.
+class LiveView {
+  constructor(model) {
+    this.pelvis = model.pelvis;
+    this.viewer = new Viewer($('scene'));
+    this.viewer.init();
+    metrics.mark('renderer');
+    this.robot = new Robot(model);
+    this.marks = new GroundMarks(model, this.robot);
+    this.viewer.scene.add(this.robot.root, this.marks.group);
+    this.viewer.prepare().catch(() => {});  // only a head start: the first draw compiles what is left
+    this.cameras = buildCameras(this.viewer);
+    this.plots = new LivePlots($('plot-total'), $('plot-joints'), model.joints.map((j) => j.name));
+    this.hud = new Hud();
+    this.framesSinceDraw = 0;  // frames taken since the last draw: the first draw with one shows the robot
 
-  // solved: {gait, summary, support_foot} of the gait being walked; pending: the one waiting.
-  const showWalking = (solved) => {
-    walkingPeriod = solved.gait.step_period;
-    summary.show(solved);
-    gaitControls.walkingGait(solved.gait);
-    sweep.walkingGait(solved.gait);
-  };
-  const refreshGait = async () => {
-    const live = await api.get('/api/gait');
-    showWalking(live);
-    summary.showPending(live.pending);
-  };
-  showWalking(liveGait);
-  summary.showPending(liveGait.pending);
-  presets.refresh().catch(() => {});
+    this.viewer.beforeRender.push((now) => {
+      this.cameras.update(now);
+      const begin = performance.now();
+      if (this.plots.redraw()) metrics.plots.add(performance.now() - begin);
+    });
+    this.viewer.afterRender.push((now, cost) => {
+      metrics.render.add(cost);
+      if (this.framesSinceDraw > 0) metrics.robotDrawn();
+      this.framesSinceDraw = 0;
+    });
+  }
 
-  const showHud = hud();
-  // A new session id is a restarted server: its walk starts over, the marks are of the old one.
-  // Either way the gait may have changed while the page was away.
-  onHello = (restarted) => {
-    if (restarted) {
-      marks.clear();
-      plots.clear();
-      presets.refresh().catch(() => {});
+  // frame: a `state` message.
+  draw(frame) {
+    this.robot.apply(frame);
+    if (!this.viewer.started) {
+      metrics.mark('first-frame');
+      this.viewer.start();  // nothing to draw before the first frame: no empty first render
     }
-    refreshGait().catch(() => {});
-  };
-  let drawnFrames = 0;  // frames applied since the last draw; the first draw with one shows the robot
+    this.marks.apply(frame);
+    const pelvis = frame.links[this.pelvis].position;
+    this.cameras.track(pelvis[0], pelvis[1]);
+    this.viewer.centreGround(pelvis[0], pelvis[1]);
+    this.plots.push(frame);
+    this.hud.show(frame);
+    this.viewer.requestRender();
+    this.framesSinceDraw += 1;
+  }
+
+  // A restarted server walks from its own start: the marks and plots of the old walk go.
+  clear() {
+    this.marks.clear();
+    this.plots.clear();
+  }
+}
+
+// The panel and the Analysis tab: the gait form, presets, simulation controls, the summary of the
+// gait being walked, the paper's figures and the sweep, and the tabs between Live and Analysis.
+class Controls {
+  constructor(model, openapi, view) {
+    this.walkingPeriod = NaN;  // the step period of the gait being walked, which times the schedule on the sole
+    this.summary = new GaitSummary($('summary-list'), $('summary-pending'));
+    this.gait = new GaitControls($('gait-form'), model, openapi, (rows) => view.marks.setSchedule(rows, this.walkingPeriod));
+    this.presets = new Presets($('presets'), this.gait);
+    this.sim = new SimControls($('sim'), openapi);
+    this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
+    this.sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
+    this.tabs = new Tabs(document.querySelector('.tabs'), (panel) => {
+      view.viewer.onWindowResize();
+      if (panel === 'analysis') this.paperFigures.show();
+    });
+  }
+
+  // solved: {gait, summary, support_foot} of the gait being walked.
+  showWalking(solved) {
+    this.walkingPeriod = solved.gait.step_period;
+    this.summary.show(solved);
+    this.gait.walkingGait(solved.gait);
+    this.sweep.walkingGait(solved.gait);
+  }
+
+  // live: GET /api/gait, the gait being walked and the one waiting for the next step boundary.
+  showGait(live) {
+    this.showWalking(live);
+    this.summary.showPending(live.pending);
+  }
+
+  async refreshGait() {
+    this.showGait(await api.get('/api/gait'));
+  }
+}
+
+// The stream's messages to the view and the controls.
+function wireStream({ client, session }, view, controls) {
   client
-    .on('state', (frame, arrived) => {
-      robot.apply(frame);
-      if (!viewer.started) {
-        metrics.mark('first-frame');
-        viewer.start();  // nothing to draw before the first frame: no empty first render
+    // A restarted server's walk starts over, and its presets may differ. Either way the gait may
+    // have changed while the page was away.
+    .on('hello', (hello) => {
+      if (session.restartedBy(hello)) {
+        view.clear();
+        controls.presets.refresh().catch(() => {});
       }
-      marks.apply(frame);
-      const pelvis = frame.links[model.pelvis].position;
-      cameras.track(pelvis[0], pelvis[1]);
-      viewer.centreGround(pelvis[0], pelvis[1]);
-      plots.push(frame);
-      showHud(frame);
-      sim.showState(frame);
-      viewer.requestRender();
-      drawnFrames += 1;
+      controls.refreshGait().catch(() => {});
+    })
+    .on('state', (frame, arrived) => {
+      view.draw(frame);
+      controls.sim.showState(frame);
       metrics.apply.add(performance.now() - arrived);
     })
     .on('gait', (message) => {
       if (message.status === 'walking') {
-        showWalking(message);
-        summary.showPending(null);
+        controls.showWalking(message);
+        controls.summary.showPending(null);
       } else {
-        summary.showPending(message);
+        controls.summary.showPending(message);
       }
     })
-    .on('sweep', (message) => sweep.onMessage(message))
+    .on('sweep', (message) => controls.sweep.onMessage(message))
     .on('error', (message) => {
-      if (message.code === 'infeasible') gaitControls.setStatus(message.message, 'warn');
+      if (message.code === 'infeasible') controls.gait.setStatus(message.message, 'warn');
       else connection.show('failed', message.message);
     });
+}
 
-  viewer.beforeRender.push((now) => {
-    cameras.update(now);
-    const begin = performance.now();
-    if (plots.redraw()) metrics.plots.add(performance.now() - begin);
-  });
-  viewer.afterRender.push((now, cost) => {
-    metrics.render.add(cost);
-    if (drawnFrames > 0) metrics.robotDrawn();
-    drawnFrames = 0;
-  });
-
-  metrics.mark('built');
+// The help dialog and the single-key shortcuts (docs/web.md).
+function bindKeys(view, controls) {
+  const { cameras } = view;
+  const { sim, tabs } = controls;
   const help = $('help');
   $('help-open').addEventListener('click', () => help.showModal());
   bindShortcuts({
@@ -199,6 +255,20 @@ async function start() {
     a: () => tabs.show('analysis'),
     '?': () => help.showModal(),
   });
+}
+
+async function start() {
+  const stream = connectStream();
+  metrics.mark('modules');
+  const { model, openapi, liveGait } = await fetchStartup();
+  metrics.mark('fetched');
+  const view = new LiveView(model);
+  const controls = new Controls(model, openapi, view);
+  controls.showGait(liveGait);
+  controls.presets.refresh().catch(() => {});
+  wireStream(stream, view, controls);
+  metrics.mark('built');
+  bindKeys(view, controls);
 }
 
 start();
