@@ -91,11 +91,15 @@ class Hud {
     if (frame.tipping) this.explainTipping();
   }
 
-  // The frame says that it tips; the simulation's status says why.
-  explainTipping() {
-    api.get('/api/sim').then((sim) => {
+  // The frame says that it tips; the simulation's status says why. The banner is up either way:
+  // when the reason cannot be read, it says so in the banner rather than show an older reason.
+  async explainTipping() {
+    try {
+      const sim = await api.get('/api/sim');
       if (sim.tipping_reason) this.tipping.textContent = `BopBop is falling: ${sim.tipping_reason}. Reset to walk again.`;
-    }).catch(() => {});
+    } catch (error) {
+      this.tipping.textContent = `BopBop is falling (the reason could not be read: ${error.message}). Reset to walk again.`;
+    }
   }
 }
 
@@ -122,7 +126,9 @@ class LiveView {
     this.robot = new Robot(model);
     this.marks = new GroundMarks(model, this.robot);
     this.viewer.scene.add(this.robot.root, this.marks.group);
-    this.viewer.prepare().catch(() => {});  // only a head start: the first draw compiles what is left
+    // Only a head start: the first draw compiles whatever is left, and three.js reports a shader
+    // that fails there itself. A failure here costs time, not the picture: a warning says so.
+    this.viewer.prepare().catch((error) => console.warn('BopBop: shaders not compiled ahead of the first draw:', error));
     this.cameras = buildCameras(this.viewer);
     this.plots = new LivePlots($('plot-total'), $('plot-joints'), model.joints.map((j) => j.name));
     this.hud = new Hud();
@@ -208,9 +214,12 @@ function wireStream({ client, session }, view, controls) {
     .on('hello', (hello) => {
       if (session.restartedBy(hello)) {
         view.clear();
-        controls.presets.refresh().catch(() => {});
+        controls.presets.reload();
       }
-      controls.refreshGait().catch(() => {});
+      // A console warning rather than the page: this only catches up on a change missed while
+      // away (the `gait` messages bring the rest). Its failure is nearly always the server going
+      // away again, which the connection indicator shows already, and the next hello retries.
+      controls.refreshGait().catch((error) => console.warn('BopBop: the gait being walked could not be read again:', error));
     })
     .on('state', (frame, arrived) => {
       view.draw(frame);
@@ -265,7 +274,7 @@ async function start() {
   const view = new LiveView(model);
   const controls = new Controls(model, openapi, view);
   controls.showGait(liveGait);
-  controls.presets.refresh().catch(() => {});
+  controls.presets.reload();
   wireStream(stream, view, controls);
   metrics.mark('built');
   bindKeys(view, controls);

@@ -9,6 +9,7 @@ export class Presets {
     this.gait = gaitControls;
     this.select = section.querySelector('#preset-select');
     this.name = section.querySelector('#preset-name');
+    this.listError = null;  // what reload() said in the error line, if it failed
     section.querySelector('#preset-load').addEventListener('click', () => this.run(() => this.load()));
     section.querySelector('#preset-save').addEventListener('click', () => this.run(() => this.save()));
     section.querySelector('#preset-delete').addEventListener('click', () => this.run(() => this.remove()));
@@ -28,6 +29,19 @@ export class Presets {
     const options = presets.map(({ name }) => new Option(name, name, false, name === selected));
     if (options.length === 0) options.push(new Option('(none saved)', '', true, true));
     this.select.replaceChildren(...options);
+  }
+
+  // refresh() for the page rather than a button (at start-up, after a server restart). The list
+  // alone would look empty, as if none were saved, so a failure is said in the section's error
+  // line, until a later reload succeeds or a button is used.
+  async reload() {
+    const line = this.section.querySelector('.error[data-field=""]');
+    try {
+      await this.refresh();
+      if (line.textContent === this.listError) line.textContent = '';
+    } catch (error) {
+      this.listError = line.textContent = `The saved presets could not be listed: ${error.message}`;
+    }
   }
 
   path(name) {
