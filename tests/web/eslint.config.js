@@ -37,7 +37,7 @@ export default [
       // The functions given to page.evaluate run in the page: these are the page's names they use.
       globals: {
         ...globals.node,
-        ...Object.fromEntries(['document', 'innerWidth', 'innerHeight', 'createImageBitmap', 'OffscreenCanvas'].map((name) => [name, 'readonly'])),
+        ...Object.fromEntries(['document', 'innerWidth', 'innerHeight', 'devicePixelRatio', 'createImageBitmap', 'OffscreenCanvas'].map((name) => [name, 'readonly'])),
       },
     },
     rules,

@@ -1,19 +1,26 @@
-// BopBop's front end in a real browser against the real server (issue 5). One server and one
-// browser for the file; the tests run in order and each leaves the page as it found it.
+// BopBop's front end in a real browser against the real server. One server, one browser and one
+// page for the file, to spare a start-up per test; each test sets up what it needs (the walk
+// running, the gait it expects walked, the form filled, the tab, the camera, the window size)
+// rather than rely on the tests before it, so any one of them can run alone
+// (node --test --test-name-pattern=...). Waits are on conditions, never on fixed delays.
 import assert from 'node:assert/strict';
 import { copyFileSync, existsSync, readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, describe, test } from 'node:test';
 import {
-  api, artifacts, launchBrowser, openPage, pagePolicy, pixelTools, robotDrawn, root, screenshot, startServer, until, webDir,
+  api, artifacts, launchBrowser, openPage, pagePolicy, pixelTools, rendered, robotDrawn, root, screenshot, startServer, until, webDir,
 } from './harness.mjs';
+
+const SIZE = { width: 1600, height: 900 };
 
 describe('BopBop in the browser', () => {
   let server, browser, page, errors, pixels;
+  let reference;  // the gait the server starts with: {step_period, step_length, zmp_schedule}
 
   before(async () => {
     server = await startServer();
-    browser = await launchBrowser();
+    reference = (await api(server, 'GET', '/api/gait')).body.gait;
+    browser = await launchBrowser(SIZE);
     pixels = await pixelTools(browser.context);
     ({ page, errors } = await openPage(browser.context, server.url));
   });
@@ -25,19 +32,61 @@ describe('BopBop in the browser', () => {
   });
 
   const hudTime = async () => Number(await page.locator('#hud-time').textContent());
+  const text = (selector) => page.locator(selector).textContent();
   // The series named in a uPlot legend, without the x axis's entry (shown when values follow the cursor).
   const seriesLegend = async (plot, xLabel) => (await plot.locator('.u-legend .u-series .u-label').allTextContents())
     .filter((label) => label !== xLabel);
+  // The 3D view once it has drawn the last change: two draws later, the first of them composited.
   const canvasShot = async (name) => {
-    await page.waitForTimeout(150);  // a frame or two to draw the last change
+    await rendered(page, 2);
     return screenshot(page.locator('#scene'), name);
   };
 
-  test('the page loads and draws the robot with no console errors', async () => {
+  // What most tests start from: the Live tab at the usual size with the robot drawn, the walk
+  // running at real time and not tipped, and the page showing it; `camera` chosen if given.
+  const live = async ({ camera } = {}) => {
+    await page.setViewportSize(SIZE);
     await robotDrawn(page);
-    await page.waitForTimeout(2000);
+    if ((await page.locator('#tab-live').getAttribute('aria-selected')) !== 'true') await page.locator('#tab-live').click();
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    if (sim.tipping) await api(server, 'POST', '/api/sim/reset');
+    if (sim.paused || sim.speed !== 1) await api(server, 'PUT', '/api/sim', { paused: false, speed: 1 });
+    await until(async () => (await text('#sim-pause')) === 'Pause' && (await text('#hud-speed')) === '1'
+      && (await page.locator('#tipping').isHidden()), { message: 'the page to show the walk running' });
+    if (camera) {
+      await page.locator(`[data-camera="${camera}"]`).click();
+      assert.equal(await page.locator(`[data-camera="${camera}"]`).getAttribute('aria-pressed'), 'true');
+    }
+  };
+
+  // The server's starting gait walked with nothing pending, the page's summary showing it, and
+  // the gait form holding it (Revert).
+  const walkReference = async () => {
+    const same = (gait) => JSON.stringify(gait) === JSON.stringify(reference);
+    const { body } = await api(server, 'GET', '/api/gait');
+    if (body.pending || !same(body.gait)) {
+      assert.equal((await api(server, 'PUT', '/api/gait', reference)).status, 200);
+      await until(async () => {
+        const { body: now } = await api(server, 'GET', '/api/gait');
+        return !now.pending && same(now.gait);
+      }, { timeout: 20000, message: 'the starting gait to be walked' });
+    }
+    const shown = `${reference.step_period.toFixed(3)} s${reference.step_length.toFixed(3)} m`;
+    await until(async () => (await page.locator('#summary-list dd').allTextContents()).slice(0, 2).join('') === shown
+      && (await text('#summary-pending')) === '', { message: 'the summary of the starting gait' });
+    await page.locator('#gait-revert').click();
+    assert.equal(Number(await page.locator('#period-number').inputValue()), reference.step_period);
+    assert.equal(await page.locator('#zmp-rows tr').count(), reference.zmp_schedule.length);
+  };
+
+  test('the page loads and draws the robot with no console errors', async () => {
+    errors.length = 0;  // what earlier tests asked for (refused values, a stopped server) is not this test's
+    await page.reload();
+    await robotDrawn(page);
+    // Live, with a second of frames applied: past the start-up requests and the first step boundary.
+    await until(async () => (await page.locator('#connection').getAttribute('data-state')) === 'open', { message: 'the stream' });
+    await page.waitForFunction(() => globalThis.bopbop.metrics().apply.count >= 60, null, { polling: 50 });
     assert.deepEqual(errors, []);
-    assert.equal(await page.locator('#connection').getAttribute('data-state'), 'open');
   });
 
   test('the page runs under its own strict policy: no inline script or style, nothing from elsewhere', () => {
@@ -57,38 +106,45 @@ describe('BopBop in the browser', () => {
   });
 
   test('the canvas shows the robot', async () => {
+    await live({ camera: 'follow' });
     const shot = await canvasShot('robot');
     const blue = await pixels.trunkPixels(shot);
     assert.ok(blue > 1000, `trunk-coloured pixels: ${blue}; the empty scene has none`);
   });
 
   test('frames arrive and the robot moves', async () => {
+    await live({ camera: 'follow' });
     const t0 = await hudTime();
     const before = await canvasShot('moving-1');
-    await page.waitForTimeout(1000);
-    const t1 = await hudTime();
+    await until(async () => (await hudTime()) >= t0 + 1, { message: 'a second of simulated time' });
     const later = await canvasShot('moving-2');
-    assert.ok(t1 > t0 + 0.5, `simulation time went from ${t0} to ${t1} s`);
     const { differing } = await pixels.differ(before, later);
     assert.ok(differing > 500, `pixels changed: ${differing}`);
   });
 
   test('frames make no three.js objects: poses are copied into the ones built at start', async () => {
+    await live();
     const { made, frames } = await page.evaluate(async () => {
       // The page's own three (the import map gives the same module), whose ids count every
       // Object3D, BufferGeometry and Material made since it loaded.
       const THREE = await import('three');
       const ids = () => [new THREE.Object3D().id, new THREE.BufferGeometry().id, new THREE.MeshBasicMaterial().id];
-      const before = ids(), count = globalThis.bopbop.metrics().apply.count;
-      await new Promise((resolve) => setTimeout(resolve, 1500));
+      const applied = () => globalThis.bopbop.metrics().apply.count;
+      const before = ids(), count = applied();
+      // 90 frames: 1.5 s of walking at 60 Hz, two step boundaries with their new footprints.
+      await new Promise((resolve) => {
+        const check = () => (applied() >= count + 90 ? resolve() : setTimeout(check, 50));
+        check();
+      });
       const after = ids();
       return { made: after.map((id, i) => id - before[i] - 1), frames: globalThis.bopbop.metrics().apply.count - count };
     });
-    assert.ok(frames > 30, `frames applied meanwhile: ${frames}`);
+    assert.ok(frames >= 90, `frames applied meanwhile: ${frames}`);
     assert.deepEqual(made, [0, 0, 0], 'Object3D, BufferGeometry and Material made during the frames');
   });
 
   test('switching camera changes the view, and a reload keeps it', async () => {
+    await live({ camera: 'follow' });
     const follow = await canvasShot('camera-follow');
     await page.locator('#scene').focus();
     await page.keyboard.press('3');
@@ -107,6 +163,9 @@ describe('BopBop in the browser', () => {
   });
 
   test('a gait applied through the controls reaches GET /api/gait', async () => {
+    await live();
+    await walkReference();
+    assert.notEqual(reference.step_period, 0.8);
     await page.locator('#period-number').fill('0.8');
     await page.locator('#gait-apply').click();
     await until(async () => /Solved/.test(await page.locator('#gait-status').textContent()), { timeout: 20000, message: 'the solve' });
@@ -116,6 +175,8 @@ describe('BopBop in the browser', () => {
   });
 
   test('a bad value shows the server\'s error next to its field, and the walk goes on', async () => {
+    await live();
+    await walkReference();
     const refused = await api(server, 'PUT', '/api/gait', { step_period: -1 });
     assert.equal(refused.status, 400);
     await page.locator('#period-number').fill('-1');
@@ -132,15 +193,17 @@ describe('BopBop in the browser', () => {
     await until(async () => /zmp_schedule\[1\]/.test(await zmpSlot.textContent()), { message: 'the ZMP error' });
 
     const t0 = await hudTime();
-    await page.waitForTimeout(500);
-    assert.ok(await hudTime() > t0, 'the robot keeps walking');
-    assert.equal((await api(server, 'GET', '/api/gait')).body.gait.step_period, 0.8);
+    await until(async () => (await hudTime()) > t0, { message: 'the robot to keep walking' });
+    assert.deepEqual((await api(server, 'GET', '/api/gait')).body.gait, reference);
     await page.locator('#gait-revert').click();
     assert.equal(await zmpSlot.textContent(), '');
     await screenshot(page, 'error-shown');
   });
 
   test('an infeasible gait says why, and the robot keeps walking the old one', async () => {
+    await live();
+    await walkReference();
+    assert.equal(reference.zmp_schedule.length, 3);
     // One ZMP point far forward and inwards: the trunk would have to leave its joint limits.
     const rows = page.locator('#zmp-rows tr');
     await page.getByRole('button', { name: 'Remove ZMP row 1' }).click();
@@ -153,10 +216,9 @@ describe('BopBop in the browser', () => {
     await until(async () => /no periodic gait: .*joint limits.*keeps walking the previous gait/.test(await general.textContent()),
       { timeout: 20000, message: 'the infeasible message' });
     const t0 = await hudTime();
-    await page.waitForTimeout(500);
-    assert.ok(await hudTime() > t0, 'the robot keeps walking');
+    await until(async () => (await hudTime()) > t0, { message: 'the robot to keep walking' });
     const { body } = await api(server, 'GET', '/api/gait');
-    assert.equal(body.gait.zmp_schedule.length, 3);
+    assert.deepEqual(body.gait, reference);
     assert.equal(body.pending, null);
     await screenshot(page, 'infeasible');
     await page.locator('#gait-revert').click();
@@ -164,22 +226,28 @@ describe('BopBop in the browser', () => {
   });
 
   test('the plot updates', async () => {
+    await live();
     const plot = page.locator('#plot-total canvas');
     const first = await screenshot(plot, 'plot-1');
     const drawn = (await page.evaluate(() => globalThis.bopbop.metrics().plots.count));
-    await page.waitForTimeout(1000);
+    const t0 = await hudTime();
+    // A second of the 6 s window scrolled by, and the plot redrawn since.
+    await until(async () => (await hudTime()) >= t0 + 1, { message: 'a second of simulated time' });
+    await page.waitForFunction((n) => globalThis.bopbop.metrics().plots.count > n, drawn + 10, { polling: 50 });
     const second = await screenshot(plot, 'plot-2');
     assert.ok((await pixels.differ(first, second)).differing > 100);
     assert.ok((await page.evaluate(() => globalThis.bopbop.metrics().plots.count)) > drawn + 10);
   });
 
   test('pause, speed and resume reach the simulation', async () => {
+    await live();
     await page.locator('#sim-pause').click();
     await until(async () => (await api(server, 'GET', '/api/sim')).body.paused === true, { message: 'paused' });
-    await until(async () => (await page.locator('#sim-pause').textContent()) === 'Resume', { message: 'the Resume label' });
-    const t0 = await hudTime();
-    await page.waitForTimeout(400);
-    assert.equal(await hudTime(), t0);
+    await until(async () => (await text('#sim-pause')) === 'Resume', { message: 'the Resume label' });
+    // Paused, the server's time stands still and the page shows that time.
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    await until(async () => (await hudTime()) === Number(sim.time.toFixed(2)), { message: 'the HUD at the paused time' });
+    assert.equal((await api(server, 'GET', '/api/sim')).body.time, sim.time);
     await page.locator('#speed-number').fill('2');
     await page.locator('#speed-number').press('Enter');
     await until(async () => (await api(server, 'GET', '/api/sim')).body.speed === 2, { message: 'speed 2' });
@@ -190,14 +258,17 @@ describe('BopBop in the browser', () => {
     await until(async () => (await api(server, 'GET', '/api/sim')).body.paused === false, { message: 'resumed' });
     await page.locator('#speed-number').fill('1');
     await page.locator('#speed-number').press('Enter');
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.speed === 1, { message: 'speed 1' });
   });
 
   test('a hard push tips the robot, the page says why, and reset walks again', async () => {
+    await live();
+    await page.locator('#push-x').fill('0');
     await page.locator('#push-y').fill('300');
     await page.locator('#push-duration').fill('0.2');
     await page.locator('#push').click();
     const banner = page.locator('#tipping');
-    await until(async () => banner.isVisible(), { timeout: 10000, message: 'the tipping banner' });
+    await until(() => banner.isVisible(), { timeout: 10000, message: 'the tipping banner' });
     await until(async () => /ZMP left the (right|left) sole/.test(await banner.textContent()), { message: 'the reason' });
     await screenshot(page, 'tipping');
     await page.locator('#sim-reset').click();
@@ -207,27 +278,41 @@ describe('BopBop in the browser', () => {
     await page.locator('#push-duration').fill('0.1');
   });
 
-  test('a preset is saved and listed', async () => {
-    await page.locator('#preset-name').fill('web_test');
+  test('a preset is saved and listed, and a bad name is refused with the server\'s reason', async () => {
+    await live();
+    await walkReference();
+    const name = `web_test_${Date.now()}`;  // not listed before, whatever ran on this page earlier
+    await page.locator('#period-number').fill('0.8');
+    await page.locator('#preset-name').fill(name);
     await page.locator('#preset-save').click();
-    await until(async () => (await page.locator('#preset-select option').allTextContents()).includes('web_test'), { message: 'the preset listed' });
-    const { body } = await api(server, 'GET', '/api/presets/web_test');
+    await until(async () => (await page.locator('#preset-select option').allTextContents()).includes(name), { message: 'the preset listed' });
+    const { body } = await api(server, 'GET', `/api/presets/${name}`);
     assert.equal(body.gait.step_period, 0.8);
     await page.locator('#period-number').fill('0.9');
-    await page.locator('#preset-select').selectOption('web_test');
+    await page.locator('#preset-select').selectOption(name);
     await page.locator('#preset-load').click();
     await until(async () => (await page.locator('#period-number').inputValue()) === '0.8', { message: 'the preset in the form' });
     assert.match(await page.locator('#gait-status').textContent(), /Apply to walk it/);
+
+    await page.locator('#preset-name').fill('not a name');
+    await page.locator('#preset-save').click();
+    await until(async () => /preset name/.test(await text('#presets .error')), { message: 'the refusal' });
   });
 
   test('every control is labelled and the page fits a laptop and a 1920x1080 screen', async () => {
+    await live();
     const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select, button, canvas[tabindex]')]
       .filter((el) => !(el.labels?.length || el.getAttribute('aria-label') || el.textContent.trim()))
       .map((el) => el.outerHTML));
     assert.deepEqual(unlabelled, []);
     for (const [width, height] of [[1366, 768], [1920, 1080]]) {
       await page.setViewportSize({ width, height });
-      await page.waitForTimeout(300);
+      // The renderer follows the new layout (a ResizeObserver) and draws at the new size.
+      await page.waitForFunction(() => {
+        const canvas = document.getElementById('scene');
+        return canvas.width === Math.floor(canvas.parentElement.clientWidth * Math.min(devicePixelRatio, 2));
+      }, null, { polling: 50 });
+      await rendered(page, 2);
       const fit = await page.evaluate(() => {
         const canvas = document.getElementById('scene').getBoundingClientRect();
         const apply = document.getElementById('gait-apply').getBoundingClientRect();
@@ -240,10 +325,12 @@ describe('BopBop in the browser', () => {
     }
     // The README's screenshot, renewed only when asked for: a test run leaves the source tree as it was.
     if (process.env.UPDATE_SCREENSHOT) copyFileSync(path.join(artifacts, 'page-1920x1080.png'), path.join(root, 'docs', 'screenshot.png'));
-    await page.setViewportSize({ width: 1600, height: 900 });
+    await page.setViewportSize(SIZE);
   });
 
   test('the analysis tab draws the paper\'s Figures 4 to 7 from GET /api/figures', async () => {
+    await page.setViewportSize(SIZE);
+    await robotDrawn(page);
     await page.locator('#tab-analysis').click();
     const cards = page.locator('#paper-figures .paper-figure');
     await until(async () => (await cards.count()) === 4, { timeout: 60000, message: 'the four figures' });
@@ -277,6 +364,10 @@ describe('BopBop in the browser', () => {
   });
 
   test('a sweep of one\'s own runs and plots', async () => {
+    if (await text('#sweep-status')) await page.reload();  // no earlier sweep's status or plots to mistake for this one's
+    await live();
+    await walkReference();  // the sweep's other parameter, the step period, is the walked gait's
+    await page.locator('#tab-analysis').click();
     await page.locator('#sweep-parameter').selectOption('step_length');
     await page.locator('#sweep-from').fill('0.18');
     await page.locator('#sweep-to').fill('0.22');
@@ -291,11 +382,14 @@ describe('BopBop in the browser', () => {
     assert.deepEqual(await seriesLegend(page.locator('#plot-sweep'), 'step length (m)'),
       ['mean required power (W, left axis)', 'energy per metre (J/m, right axis)']);
     await screenshot(page.locator('.own-sweep'), 'analysis');
-    await page.locator('#tab-live').click();
   });
 
   test('the page reconnects after a server restart and keeps its camera', async () => {
-    await page.locator('[data-camera="side"]').click();
+    await live({ camera: 'side' });
+    // The restarted server walks from its own start: its frames show an earlier time than the old
+    // server's last ones once the old walk is further along than the new one can be when the page
+    // reconnects (its retries are at most 5 s apart).
+    await until(async () => (await hudTime()) > 10, { timeout: 20000, message: 'ten seconds of walking' });
     const { port, dataDir } = server;
     const oldTime = await hudTime();
     await server.stop();
@@ -304,12 +398,9 @@ describe('BopBop in the browser', () => {
     await screenshot(page, 'disconnected');
     server = await startServer({ port, data: dataDir });
     await until(async () => (await indicator.getAttribute('data-state')) === 'open', { timeout: 20000, message: 'the reconnection' });
-    // The new server walks from its own start: its frames show an earlier time.
     await until(async () => (await hudTime()) < oldTime, { message: 'frames of the new server' });
     const t0 = await hudTime();
-    await page.waitForTimeout(600);
-    assert.ok(await hudTime() > t0, 'frames flow again');
+    await until(async () => (await hudTime()) > t0, { message: 'frames to flow again' });
     assert.equal(await page.locator('[data-camera="side"]').getAttribute('aria-pressed'), 'true');
-    await page.locator('[data-camera="follow"]').click();
   });
 });

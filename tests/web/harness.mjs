@@ -120,6 +120,13 @@ export function robotDrawn(page, timeout = 30000) {
   return page.waitForFunction(() => globalThis.bopbop && !Number.isNaN(globalThis.bopbop.metrics().firstRobot), null, { timeout });
 }
 
+// Resolves once the page has drawn `draws` more times than when called: a change requested
+// before the call is on the screen.
+export async function rendered(page, draws = 1, timeout = 10000) {
+  const count = await page.evaluate(() => globalThis.bopbop.metrics().render.count);
+  await page.waitForFunction((n) => globalThis.bopbop.metrics().render.count >= n, count + draws, { polling: 50, timeout });
+}
+
 export async function screenshot(locator, name) {
   mkdirSync(artifacts, { recursive: true });
   return locator.screenshot({ path: path.join(artifacts, `${name}.png`) });
