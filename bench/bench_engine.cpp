@@ -3,8 +3,8 @@
 #include "engine/dynamics.hpp"
 #include "engine/leg_motion.hpp"
 #include "engine/newton_euler.hpp"
-#include "reference_robot.hpp"
 #include "engine/offline_stage.hpp"
+#include "reference_robot.hpp"
 #include "study/sweep_runner.hpp"
 
 #include <benchmark/benchmark.h>

@@ -75,11 +75,11 @@ constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 3.0 / 10, a42 = -9.0 / 10, a43 = 6.0 / 5;
 constexpr double a51 = -11.0 / 54, a52 = 5.0 / 2, a53 = -70.0 / 27, a54 = 35.0 / 27;
-constexpr double a61 = 1631.0 / 55296, a62 = 175.0 / 512, a63 = 575.0 / 13824,
-                 a64 = 44275.0 / 110592, a65 = 253.0 / 4096;
+constexpr double a61 = 1631.0 / 55296, a62 = 175.0 / 512, a63 = 575.0 / 13824, a64 = 44275.0 / 110592,
+                 a65 = 253.0 / 4096;
 constexpr double b1 = 37.0 / 378, b3 = 250.0 / 621, b4 = 125.0 / 594, b6 = 512.0 / 1771;
-constexpr double e1 = b1 - 2825.0 / 27648, e3 = b3 - 18575.0 / 48384, e4 = b4 - 13525.0 / 55296,
-                 e5 = -277.0 / 14336, e6 = b6 - 1.0 / 4;
+constexpr double e1 = b1 - 2825.0 / 27648, e3 = b3 - 18575.0 / 48384, e4 = b4 - 13525.0 / 55296, e5 = -277.0 / 14336,
+                 e6 = b6 - 1.0 / 4;
 }  // namespace cash_karp
 
 /// One Cash-Karp step of size h from (t, y), where dydt = f(t, y) is stage 1 (the caller's, so a
@@ -92,9 +92,8 @@ constexpr double e1 = b1 - 2825.0 / 27648, e3 = b3 - 18575.0 / 48384, e4 = b4 - 
 /// Returns false, leaving y5 and err unspecified, when the system returned false. Throws nothing
 /// of its own; what `system` throws propagates.
 template <int N, class System>
-bool cash_karp_step(System&& system, double t, double h, const Vector<N>& y, const Vector<N>& dydt,
-                    Vector<N>& y5, Vector<N>& err,
-                    double t_last = std::numeric_limits<double>::infinity()) {
+bool cash_karp_step(System&& system, double t, double h, const Vector<N>& y, const Vector<N>& dydt, Vector<N>& y5,
+                    Vector<N>& err, double t_last = std::numeric_limits<double>::infinity()) {
   using namespace cash_karp;
   const auto at = [&](double c) { return std::min(t + c * h, t_last); };
   const Vector<N>& k1 = dydt;
@@ -120,8 +119,7 @@ namespace cash_karp {
 /// when <= 1. Infinite when anything is not finite, so an overflow is a rejection, never a NaN in
 /// y (abs_tol > 0, so the quotient itself is never 0/0).
 template <int N>
-double error_norm(const Vector<N>& y, const Vector<N>& y_new, const Vector<N>& err,
-                  const CashKarpSettings& s) {
+double error_norm(const Vector<N>& y, const Vector<N>& y_new, const Vector<N>& err, const CashKarpSettings& s) {
   if (!y_new.allFinite() || !err.allFinite()) return std::numeric_limits<double>::infinity();
   const auto scale = s.abs_tol + s.rel_tol * y.array().abs().max(y_new.array().abs());
   return (err.array().abs() / scale).maxCoeff();
@@ -131,9 +129,7 @@ double error_norm(const Vector<N>& y, const Vector<N>& y_new, const Vector<N>& e
 /// h^5, so h_new = 0.9 h norm^(-1/5) after an accepted step, at most 5x (and 5x when norm = 0),
 /// and h_new = 0.9 h norm^(-1/4) after a rejected one, at least a tenth of h. Both return the
 /// dimensionless factor h_new / h for the error_norm() `norm`.
-inline double grow_factor(double norm) {
-  return norm > 0 ? std::min(5.0, 0.9 * std::pow(norm, -0.2)) : 5.0;
-}
+inline double grow_factor(double norm) { return norm > 0 ? std::min(5.0, 0.9 * std::pow(norm, -0.2)) : 5.0; }
 /// See grow_factor(): the factor after a rejected step, 0.1 for a non-finite norm.
 inline double shrink_factor(double norm) {
   return std::isfinite(norm) ? std::max(0.1, 0.9 * std::pow(norm, -0.25)) : 0.1;
@@ -178,9 +174,7 @@ class Stops {
     const double s = t0_ + static_cast<double>(sample_index_) * interval_;
     return s < t1_ - 1e-9 * interval_ ? s : kNever;
   }
-  double breakpoint() const {
-    return bp_index_ < n_bp_ && bp_[bp_index_] < t1_ ? bp_[bp_index_] : kNever;
-  }
+  double breakpoint() const { return bp_index_ < n_bp_ && bp_[bp_index_] < t1_ ? bp_[bp_index_] : kNever; }
 
   double t0_, t1_, interval_;
   const double* bp_;
@@ -192,14 +186,13 @@ class Stops {
 
 /// The checks behind CashKarpStatus::invalid_argument: finite t0 <= t1, a non-NaN interval,
 /// strictly increasing breakpoints (non-null when n_breakpoints > 0) and usable settings.
-inline bool valid_arguments(double t0, double t1, double interval, const double* breakpoints,
-                            int n_breakpoints, const CashKarpSettings& s) {
+inline bool valid_arguments(double t0, double t1, double interval, const double* breakpoints, int n_breakpoints,
+                            const CashKarpSettings& s) {
   if (!std::isfinite(t0) || !std::isfinite(t1) || !(t0 <= t1) || std::isnan(interval)) return false;
   if (n_breakpoints < 0 || (n_breakpoints > 0 && breakpoints == nullptr)) return false;
   for (int i = 1; i < n_breakpoints; ++i)
     if (!(breakpoints[i - 1] < breakpoints[i])) return false;
-  return s.rel_tol >= 0 && s.abs_tol > 0 && s.min_step > 0 &&
-         s.first_step >= s.min_step && s.max_step >= s.min_step;
+  return s.rel_tol >= 0 && s.abs_tol > 0 && s.min_step > 0 && s.first_step >= s.min_step && s.max_step >= s.min_step;
 }
 
 /// The time at which f is evaluated at the start of a step from t: just right of a breakpoint,
@@ -237,14 +230,12 @@ inline double right_of(double t, bool at_breakpoint) {
 /// Every failure is a CashKarpStatus, never an exception of its own; what `system` or `observer`
 /// throws propagates.
 template <int N, class System, class Observer>
-CashKarpStatus integrate(System&& system, double t0, double t1, Vector<N>& y,
-                         double sample_interval, const double* breakpoints, int n_breakpoints,
-                         Observer&& observer, const CashKarpSettings& settings,
-                         CashKarpStats& stats) {
+CashKarpStatus integrate(System&& system, double t0, double t1, Vector<N>& y, double sample_interval,
+                         const double* breakpoints, int n_breakpoints, Observer&& observer,
+                         const CashKarpSettings& settings, CashKarpStats& stats) {
   static_assert(N > 0, "fixed-size states only: the hot loop must not allocate");
   using namespace cash_karp;
-  constexpr bool kObserverTakesSlope =
-      std::is_invocable_v<Observer&, double, const Vector<N>&, const Vector<N>&>;
+  constexpr bool kObserverTakesSlope = std::is_invocable_v<Observer&, double, const Vector<N>&, const Vector<N>&>;
   stats = CashKarpStats{};
   stats.t = t0;
   if (!valid_arguments(t0, t1, sample_interval, breakpoints, n_breakpoints, settings))
@@ -255,8 +246,10 @@ CashKarpStatus integrate(System&& system, double t0, double t1, Vector<N>& y,
   };
 
   const auto observe = [&](double t, const Vector<N>& state, const Vector<N>& dydt) {
-    if constexpr (kObserverTakesSlope) observer(t, state, dydt);
-    else observer(t, state);
+    if constexpr (kObserverTakesSlope)
+      observer(t, state, dydt);
+    else
+      observer(t, state);
   };
 
   Stops stops(t0, t1, sample_interval, breakpoints, n_breakpoints);
@@ -276,8 +269,7 @@ CashKarpStatus integrate(System&& system, double t0, double t1, Vector<N>& y,
     const double h_step = clipped ? stop - t : h;
     const double t_new = clipped ? stop : t + h;
     const double t_last = clipped && stops.next_is_breakpoint() ? std::nextafter(stop, t) : t_new;
-    if (!cash_karp_step(f, t_start, h_step, y, dydt, y_new, err, t_last))
-      return CashKarpStatus::system_failed;
+    if (!cash_karp_step(f, t_start, h_step, y, dydt, y_new, err, t_last)) return CashKarpStatus::system_failed;
 
     const double norm = error_norm(y, y_new, err, settings);
     if (norm > 1) {  // rejected (norm is never NaN: see error_norm)
@@ -294,8 +286,7 @@ CashKarpStatus integrate(System&& system, double t0, double t1, Vector<N>& y,
 
     const Stops::Landing landing = stops.pass(t);
     t_start = right_of(t, landing.restart);
-    if ((t < t1 || kObserverTakesSlope) && !f(t_start, y, dydt))
-      return CashKarpStatus::system_failed;
+    if ((t < t1 || kObserverTakesSlope) && !f(t_start, y, dydt)) return CashKarpStatus::system_failed;
     if (landing.observe) observe(t, y, dydt);
   }
   return CashKarpStatus::ok;
@@ -328,14 +319,12 @@ class SecondOrderSystem {
 /// and t1, the state and the acceleration there: qdd is the first stage of the next step, the
 /// same evaluation the integrator uses (so accelerations are saved at constant intervals for
 /// one extra evaluation per call, at t1, not one per sample; at a breakpoint it is the new
-/// piece's). q and qd (dim M): the state at t0 in, at stats.t out. Every failure is a CashKarpStatus; what `accel` or `observer` throws
-/// propagates.
+/// piece's). q and qd (dim M): the state at t0 in, at stats.t out. Every failure is a CashKarpStatus; what `accel` or
+/// `observer` throws propagates.
 template <int M, class Accel, class Observer>
-CashKarpStatus integrate_second_order(Accel&& accel, double t0, double t1, Vector<M>& q,
-                                      Vector<M>& qd, double sample_interval,
-                                      const double* breakpoints, int n_breakpoints,
-                                      Observer&& observer, const CashKarpSettings& settings,
-                                      CashKarpStats& stats) {
+CashKarpStatus integrate_second_order(Accel&& accel, double t0, double t1, Vector<M>& q, Vector<M>& qd,
+                                      double sample_interval, const double* breakpoints, int n_breakpoints,
+                                      Observer&& observer, const CashKarpSettings& settings, CashKarpStats& stats) {
   SecondOrderSystem<M, std::remove_reference_t<Accel>> system(accel);
   const auto observe = [&](double t, const Vector<2 * M>& y, const Vector<2 * M>& dydt) {
     const Vector<M> q_t = y.template head<M>();
@@ -346,8 +335,8 @@ CashKarpStatus integrate_second_order(Accel&& accel, double t0, double t1, Vecto
   Vector<2 * M> y;
   y.template head<M>() = q;
   y.template tail<M>() = qd;
-  const CashKarpStatus status = integrate(system, t0, t1, y, sample_interval, breakpoints,
-                                          n_breakpoints, observe, settings, stats);
+  const CashKarpStatus status =
+      integrate(system, t0, t1, y, sample_interval, breakpoints, n_breakpoints, observe, settings, stats);
   q = y.template head<M>();
   qd = y.template tail<M>();
   return status;

@@ -33,9 +33,7 @@ double wall_seconds() {
 void check_command(const Command& c) {
   std::ostringstream out;
   switch (c.kind) {
-    case Command::speed:
-      check_range("speed", c.speed_factor, kSpeedFactor, "");
-      return;
+    case Command::speed: check_range("speed", c.speed_factor, kSpeedFactor, ""); return;
     case Command::push: {
       const double f = std::hypot(c.force[0], c.force[1], c.force[2]);
       if (!(f <= kMaxPushForce)) {
@@ -53,8 +51,7 @@ void check_command(const Command& c) {
       (void)walkable;
       return;
     }
-    default:
-      return;
+    default: return;
   }
 }
 

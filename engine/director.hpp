@@ -5,9 +5,9 @@
 // Writer's commands arrive in a mailbox, urgent ones first; the Producer keeps statistics.
 // No networking here and no threads of its own: the server runs run() on a thread of its choice,
 // or a test calls tick() directly.
-#include "solution.hpp"
 #include "motion_coordinator.hpp"
 #include "offline_stage.hpp"
+#include "solution.hpp"
 
 #include <array>
 #include <atomic>
@@ -39,17 +39,17 @@ struct LinkPose {
 /// One state frame (api.md, WebSocket): everything a viewer draws, no kinematics left to do.
 /// World frame: x forward, y left, z up; the walk starts with the right foot's sole centre at the origin.
 struct Frame {
-  long index = 0;              // frames produced since the start (or the last reset)
-  double time = 0.0;           // s, simulation time
-  long step = 0;               // step index since the start
-  Side support = Side::right;  // support foot of the current step
-  JointValues q{};             // rad, actuated order (kActuatedNames)
-  std::vector<LinkPose> links; // one per Model::links entry, same order
+  long index = 0;                             // frames produced since the start (or the last reset)
+  double time = 0.0;                          // s, simulation time
+  long step = 0;                              // step index since the start
+  Side support = Side::right;                 // support foot of the current step
+  JointValues q{};                            // rad, actuated order (kActuatedNames)
+  std::vector<LinkPose> links;                // one per Model::links entry, same order
   std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
-  double power = 0.0;          // W, required: sum |P_i q̇_i|
-  JointValues joint_power{};   // W, P_i q̇_i
-  bool tipping = false;        // the ZMP left the sole (or the feet missed the ground): walking stopped
-  double speed = 1.0;          // the speed factor in force
+  double power = 0.0;                         // W, required: sum |P_i q̇_i|
+  JointValues joint_power{};                  // W, P_i q̇_i
+  bool tipping = false;                       // the ZMP left the sole (or the feet missed the ground): walking stopped
+  double speed = 1.0;                         // the speed factor in force
   bool paused = false;
 };
 
@@ -77,8 +77,8 @@ struct ModuleStats {
 struct ProducerStats {
   ModuleStats drawer, motion, world;
   long ticks = 0;
-  long overruns = 0;          // ticks that took longer than their real-time budget
-  long solves = 0;            // gaits taken (set_gait commands applied)
+  long overruns = 0;                                    // ticks that took longer than their real-time budget
+  long solves = 0;                                      // gaits taken (set_gait commands applied)
   double last_solve_time = 0.0, mean_solve_time = 0.0;  // s, of the solutions taken
   long commands = 0;
 };
@@ -86,14 +86,14 @@ struct ProducerStats {
 /// The walk's state, readable at any time from any thread (Director::status()).
 struct SimStatus {
   bool paused = false;
-  double speed = 1.0;                      // the speed factor in force (no unit)
-  long step = 0;                           // step index since the start
-  Side support = Side::right;              // support foot of the current step
-  bool tipping = false;                    // the walk has stopped
-  std::string tipping_reason;              // why the walk stopped (ZMP off the sole, foot struck the ground...)
-  double time = 0.0;                       // s, simulation time
-  std::shared_ptr<const Solution> gait;    // the gait being walked
-  std::shared_ptr<const Solution> next;    // waiting for the next step boundary, if any
+  double speed = 1.0;                    // the speed factor in force (no unit)
+  long step = 0;                         // step index since the start
+  Side support = Side::right;            // support foot of the current step
+  bool tipping = false;                  // the walk has stopped
+  std::string tipping_reason;            // why the walk stopped (ZMP off the sole, foot struck the ground...)
+  double time = 0.0;                     // s, simulation time
+  std::shared_ptr<const Solution> gait;  // the gait being walked
+  std::shared_ptr<const Solution> next;  // waiting for the next step boundary, if any
 };
 
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.

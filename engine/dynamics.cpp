@@ -24,8 +24,8 @@ void inertial_coefficients(const SupportTree& tree, const TreeKinematics& kin, I
   }
 }
 
-void mass_matrix_and_bias(const SupportTree& tree, const TreeKinematics& kin, const InertialCoefficients& c,
-                          MatN& H, VecN& h) {
+void mass_matrix_and_bias(const SupportTree& tree, const TreeKinematics& kin, const InertialCoefficients& c, MatN& H,
+                          VecN& h) {
   const auto carried_by = ancestor_masks(tree);
   for (int i = 0; i < kDof; ++i) {
     const Vec3& e_i = kin.link[i].axis;
@@ -44,10 +44,10 @@ void mass_matrix_and_bias(const SupportTree& tree, const TreeKinematics& kin, co
 }
 
 void paper_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, PaperDynamics& out) {
-  link_frames(tree, q, out.kin);                          // stages 1 and 2
+  link_frames(tree, q, out.kin);  // stages 1 and 2
   link_inertias(tree, out.kin);
-  link_accelerations(tree, qd, VecN::Zero(), out.kin);   // stage 3, velocity-product part
-  inertial_coefficients(tree, out.kin, out.coefficients); // stage 4: equation 3
+  link_accelerations(tree, qd, VecN::Zero(), out.kin);                  // stage 3, velocity-product part
+  inertial_coefficients(tree, out.kin, out.coefficients);               // stage 4: equation 3
   mass_matrix_and_bias(tree, out.kin, out.coefficients, out.H, out.h);  // equations 5 to 7
 }
 

@@ -28,8 +28,8 @@ void inertial_coefficients(const SupportTree& tree, const TreeKinematics& kin, I
 /// \param[out] H The mass matrix (kDof x kDof, kg m^2 = N m per rad/s^2), tree order.
 /// \param[out] h The bias torques, gravity and velocity products (dim kDof, N m), tree order.
 /// Throws nothing.
-void mass_matrix_and_bias(const SupportTree& tree, const TreeKinematics& kin, const InertialCoefficients& c,
-                          MatN& H, VecN& h);
+void mass_matrix_and_bias(const SupportTree& tree, const TreeKinematics& kin, const InertialCoefficients& c, MatN& H,
+                          VecN& h);
 
 /// Everything paper_dynamics() computes: the kinematics, equation 3's coefficients, H and h.
 struct PaperDynamics {

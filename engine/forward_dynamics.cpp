@@ -162,8 +162,8 @@ Vec6 floor_wrench(const ForwardDynamicsData& d, const VecN& qdd) {
   return w;
 }
 
-bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P,
-                      const ExternalForce& push, VecN& qdd, ForwardDynamicsData& d) {
+bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P, const ExternalForce& push,
+                      VecN& qdd, ForwardDynamicsData& d) {
   if (!held_foot_dynamics(tree, q, qd, push, d) || !held_foot_accelerations(tree, P, d, qdd)) return false;
   d.floor_wrench = floor_wrench(d, qdd);
   return true;

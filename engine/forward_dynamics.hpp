@@ -22,15 +22,15 @@ using MatA = Eigen::Matrix<double, kActuated, kActuated>;
 
 /// A force on the mass centre of one body of the tree (a push on the trunk): N, support-foot frame.
 struct ExternalForce {
-  int body = -1;  // tree body, -1 for none
+  int body = -1;              // tree body, -1 for none
   Vec3 force = Vec3::Zero();  // N, support-foot frame
 };
 
 /// Everything one evaluation writes (no allocation: fixed sizes only). Support-foot frame;
 /// wrenches [n_O (N m); f (N)] about its origin.
 struct ForwardDynamicsData {
-  TreeKinematics kin;                 // stages 1 to 3 at (q, q̇, q̈ = 0)
-  std::array<Vec6, kDof> axis;        // s_j = [e_j; Z_j x e_j], the joint's unit motion
+  TreeKinematics kin;           // stages 1 to 3 at (q, q̇, q̈ = 0)
+  std::array<Vec6, kDof> axis;  // s_j = [e_j; Z_j x e_j], the joint's unit motion
   /// A subtree's spatial inertia, about the support-frame origin.
   struct Composite {
     double mass = 0.0;           // kg
@@ -38,15 +38,15 @@ struct ForwardDynamicsData {
     Mat3 K = Mat3::Zero();       // rotational inertia about the origin (kg m^2)
   };
   std::array<Composite, kDof> composite;  // the subtree of body j
-  std::array<Vec6, kDof> bias;        // wrench the subtree of j needs at q̈ = 0: gravity and
-                                      //   velocity terms, less the push
-  std::array<Vec6, kDof> column;      // composite_j s_j: the subtree's wrench per unit q̈_j (actuated j)
-  VecN h;                             // N m, equation 7's h (with the push: h - J^T f), all 10 rows
-  MatA H_aa;                          // kg m^2, equation 7's H, actuated block (actuated order): the
-                                      //   pseudo-joints are held, their columns never used
-  MatA L;                             // its Cholesky factor, H_aa = L L^T (lower triangle)
-  VecA inverse_diagonal;              // 1 / L_ii
-  Vec6 floor_wrench;                  // what the floor exerts on the robot, [n_O; f]
+  std::array<Vec6, kDof> bias;            // wrench the subtree of j needs at q̈ = 0: gravity and
+                                          //   velocity terms, less the push
+  std::array<Vec6, kDof> column;          // composite_j s_j: the subtree's wrench per unit q̈_j (actuated j)
+  VecN h;                                 // N m, equation 7's h (with the push: h - J^T f), all 10 rows
+  MatA H_aa;                              // kg m^2, equation 7's H, actuated block (actuated order): the
+                                          //   pseudo-joints are held, their columns never used
+  MatA L;                                 // its Cholesky factor, H_aa = L L^T (lower triangle)
+  VecA inverse_diagonal;                  // 1 / L_ii
+  Vec6 floor_wrench;                      // what the floor exerts on the robot, [n_O; f]
 };
 
 /// The actuated block of a tree vector: entry j is v[tree.dof_of[j]] (actuated order).
@@ -73,7 +73,7 @@ Vec6 floor_wrench(const ForwardDynamicsData& d, const VecN& qdd);
 
 /// All three (d.floor_wrench filled): q̈ (dim kDof, tree order, rad/s^2) from the actuated
 /// torques P (N m) at (q, q̇). Returns false as the first two do; throws nothing.
-bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P,
-                      const ExternalForce& push, VecN& qdd, ForwardDynamicsData& d);
+bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P, const ExternalForce& push,
+                      VecN& qdd, ForwardDynamicsData& d);
 
 }  // namespace bopbop

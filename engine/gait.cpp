@@ -18,8 +18,8 @@ void check_breakpoints(const GaitParameters& gait) {
     if (!(breakpoint > previous && breakpoint < gait.step_period)) {
       const std::string name = "zmp_schedule[" + std::to_string(i) + "].until";
       std::ostringstream out;
-      out << std::setprecision(17) << name << " " << schedule[i].until << " leaves segment " << i << " or "
-          << i + 1 << " no time of its own at step_period " << gait.step_period << " s";
+      out << std::setprecision(17) << name << " " << schedule[i].until << " leaves segment " << i << " or " << i + 1
+          << " no time of its own at step_period " << gait.step_period << " s";
       throw ParameterError(name, out.str());
     }
     previous = breakpoint;

@@ -23,8 +23,8 @@ struct GaitParameters {
   double step_length = 0.204;  // m
   ZmpSchedule zmp_schedule = {{0.20, -0.020, 0.0}, {0.75, 0.000, 0.0}, {1.00, 0.035, 0.0}};  // paper, section 4
 
-  static constexpr Range kPeriod{0.5, 1.2};     // s: where a cold solve converges (tests sweep it)
-  static constexpr Range kLength{0.05, 0.34};   // m
+  static constexpr Range kPeriod{0.5, 1.2};        // s: where a cold solve converges (tests sweep it)
+  static constexpr Range kLength{0.05, 0.34};      // m
   static constexpr std::size_t kMaxSegments = 16;  // segments in zmp_schedule, at most
 };
 

@@ -13,15 +13,15 @@ using MatN = Eigen::Matrix<double, kDof, kDof>;
 
 /// What the passes write for one body of the tree (support-foot frame).
 struct LinkState {
-  Mat3 R = Mat3::Identity();         // body frame orientation (body to support-foot frame)
-  Vec3 origin = Vec3::Zero();        // m, joint centre Z (the body frame origin)
-  Vec3 axis = Vec3::UnitY();         // joint axis e_i (unit)
-  Vec3 com = Vec3::Zero();           // m, mass centre
-  Mat3 inertia = Mat3::Zero();       // kg m^2, rotational inertia about the mass centre, R J R^T (link_inertias)
-  Vec3 omega = Vec3::Zero();         // rad/s, angular velocity
-  Vec3 alpha = Vec3::Zero();         // rad/s^2, angular acceleration
-  Vec3 acc_origin = Vec3::Zero();    // m/s^2, linear acceleration of the joint centre
-  Vec3 acc_com = Vec3::Zero();       // m/s^2, linear acceleration of the mass centre (gravity excluded)
+  Mat3 R = Mat3::Identity();       // body frame orientation (body to support-foot frame)
+  Vec3 origin = Vec3::Zero();      // m, joint centre Z (the body frame origin)
+  Vec3 axis = Vec3::UnitY();       // joint axis e_i (unit)
+  Vec3 com = Vec3::Zero();         // m, mass centre
+  Mat3 inertia = Mat3::Zero();     // kg m^2, rotational inertia about the mass centre, R J R^T (link_inertias)
+  Vec3 omega = Vec3::Zero();       // rad/s, angular velocity
+  Vec3 alpha = Vec3::Zero();       // rad/s^2, angular acceleration
+  Vec3 acc_origin = Vec3::Zero();  // m/s^2, linear acceleration of the joint centre
+  Vec3 acc_com = Vec3::Zero();     // m/s^2, linear acceleration of the mass centre (gravity excluded)
 };
 
 /// The state of every body of the tree, indexed by tree body (dim kDof).
@@ -51,8 +51,8 @@ void link_inertias(const SupportTree& tree, TreeKinematics& kin);
 ///   a_Cj = a_Zj + alpha_j x (C_j - Z_j) + w_j x (w_j x (C_j - Z_j))
 /// \param[in] qd, qdd The tree's joint rates and accelerations (dim kDof; rad/s, rad/s^2).
 /// After link_frames for bodies [begin, end), whose parents must be done already; throws nothing.
-void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin,
-                        int begin = 0, int end = kDof);
+void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd, TreeKinematics& kin, int begin = 0,
+                        int end = kDof);
 
 /// Bit k of ancestor_masks(tree)[j] is set when joint k moves body j (k is j or one of its
 /// ancestors). Dim kDof; throws nothing.

@@ -116,8 +116,9 @@ HumanGait load_human_gait(const std::string& csv_path) {
       continue;
     }
     if (fields.size() != header.size())
-      fail_at(csv_path, line_number, "expected " + std::to_string(header.size()) + " comma-separated fields, found " +
-                                    std::to_string(fields.size()));
+      fail_at(csv_path, line_number,
+              "expected " + std::to_string(header.size()) + " comma-separated fields, found " +
+                  std::to_string(fields.size()));
     const double phase = field_number(fields, pct, header, csv_path, line_number) / 100.0;
     if (!gait.phase.empty() && !(phase > gait.phase.back()))
       fail_at(csv_path, line_number, "pct_gait_cycle must increase from row to row");
@@ -131,8 +132,9 @@ HumanGait load_human_gait(const std::string& csv_path) {
   if (gait.phase.size() < 2 || gait.phase.front() != 0.0 || gait.phase.back() != 1.0)
     fail_at(csv_path, last_line, "the rows must run from pct_gait_cycle 0 to 100");
   if (events_line == 0)
-    throw ModelError(csv_path + ": no comment line stating the gait events "
-                             "('# ipsilateral toe-off at X %; contralateral toe-off at Y %')");
+    throw ModelError(csv_path +
+                     ": no comment line stating the gait events "
+                     "('# ipsilateral toe-off at X %; contralateral toe-off at Y %')");
   gait.ipsilateral_toe_off = ipsilateral / 100.0;
   gait.contralateral_toe_off = contralateral / 100.0;
   const double single_support_end = gait.contralateral_toe_off + 1.0 - gait.ipsilateral_toe_off;
@@ -180,9 +182,9 @@ HumanPaths human_paths(const HumanGait& gait, double thigh, double shank) {
     const double u = k / double(kHumanSamples - 1);
     const double ps = stance_begin + u * window, pw = swing_begin + u * window;
     const Sagittal hip = ankle_to_hip(thigh, shank, interpolate(gait.phase, gait.thigh_pitch, ps),
-                                             interpolate(gait.phase, gait.shank_pitch, ps));
+                                      interpolate(gait.phase, gait.shank_pitch, ps));
     const Sagittal swing = ankle_to_hip(thigh, shank, interpolate(gait.phase, gait.thigh_pitch, pw),
-                                               interpolate(gait.phase, gait.shank_pitch, pw));
+                                        interpolate(gait.phase, gait.shank_pitch, pw));
     human.u[k] = u;
     human.hip_x[k] = hip.x;
     human.hip_z[k] = hip.z;
@@ -283,11 +285,13 @@ UnitShapes fit_unit_shapes(const HumanPaths& h, const std::string& source) {
   shapes.human_rise = *high - *low;
   if (!(shapes.human_advance > 0.0 && swing_travel > 0.0 && shapes.human_rise > 0.0))
     throw ModelError("LegMotion: the gait in " + source +
-                                " does not move the hip and swing ankle forward and the hip up and down");
+                     " does not move the hip and swing ankle forward and the hip up and down");
 
-  shapes.pelvis_advance = fit_with_conditions(h.u, affine(h.hip_x, h.hip_x[0], 1.0 / shapes.human_advance), chaining(0.0, 1.0));
+  shapes.pelvis_advance =
+      fit_with_conditions(h.u, affine(h.hip_x, h.hip_x[0], 1.0 / shapes.human_advance), chaining(0.0, 1.0));
   shapes.pelvis_rise = fit_with_conditions(h.u, affine(drift_free, 0.0, 1.0 / shapes.human_rise), chaining(NAN, 0.0));
-  shapes.swing_advance = fit_with_conditions(h.u, affine(h.ankle_x, h.ankle_x[0], 1.0 / swing_travel), rest_to_rest(0.0, 1.0));
+  shapes.swing_advance =
+      fit_with_conditions(h.u, affine(h.ankle_x, h.ankle_x[0], 1.0 / swing_travel), rest_to_rest(0.0, 1.0));
   const Coefficients lift = fit_with_conditions(h.u, affine(h.ankle_z, h.ankle_z[last], 1.0), rest_to_rest(0.0, 0.0));
   double peak = 0.0, lowest = 1.0;
   for (int k = 1; k < kCheckSamples - 1; ++k) {
@@ -342,7 +346,7 @@ double hip_height_offset(const PhasePolynomial& hip_x, const PhasePolynomial& ri
     const double swing_dx = x - horner(sole_x, s)[0] - ankle.x;
     if (std::max(std::abs(support_dx), std::abs(swing_dx)) >= reach)
       throw ParameterError("step_length", "step_length = " + number(step_length) +
-                                  " m: the legs cannot reach the feet with this LegGeometry");
+                                              " m: the legs cannot reach the feet with this LegGeometry");
     h = std::min(h, ankle.z - r + std::sqrt(reach * reach - support_dx * support_dx));
     h = std::min(h, horner(sole_z, s)[0] + ankle.z - r + std::sqrt(reach * reach - swing_dx * swing_dx));
   }
@@ -367,7 +371,7 @@ LegPitches leg_inverse_kinematics(double l_t, double l_s, const PathPoint& p) {
   const double ex = p.x / r, ez = p.z / r;  // unit, ankle to hip; (ez, -ex) points forward of it
   const double a = (r2 + l_s * l_s - l_t * l_t) / (2.0 * r);
   const double b = std::sqrt(l_s * l_s - a * a);
-  const double us_x = (a * ex + b * ez) / l_s, us_z = (a * ez - b * ex) / l_s;  // shank, ankle to knee
+  const double us_x = (a * ex + b * ez) / l_s, us_z = (a * ez - b * ex) / l_s;    // shank, ankle to knee
   const double ut_x = (p.x - l_s * us_x) / l_t, ut_z = (p.z - l_s * us_z) / l_t;  // thigh, knee to hip
   const double sin_q = us_x * ut_z - us_z * ut_x;
 
@@ -405,8 +409,8 @@ PathPoint minus(const PathPoint& p, const PathPoint& q) {
 
 void check_geometry(const LegGeometry& g) {
   if (!(g.thigh > 0.0 && g.shank > 0.0 && std::isfinite(g.thigh) && std::isfinite(g.shank)))
-    throw ModelError("LegMotion: LegGeometry.thigh and .shank must be positive lengths (got " +
-                                number(g.thigh) + ", " + number(g.shank) + " m)");
+    throw ModelError("LegMotion: LegGeometry.thigh and .shank must be positive lengths (got " + number(g.thigh) + ", " +
+                     number(g.shank) + " m)");
   if (!g.ankle_from_sole.allFinite() || !g.hip_from_pelvis.allFinite())
     throw ModelError("LegMotion: LegGeometry.ankle_from_sole and .hip_from_pelvis must be finite");
 }
@@ -418,21 +422,23 @@ void check_gait(const HumanGait& gait) {
   if (n < 2 || gait.thigh_pitch.size() != n || gait.shank_pitch.size() != n || !increasing ||
       gait.phase.front() != 0.0 || gait.phase.back() != 1.0)
     throw ModelError("LegMotion: HumanGait from '" + gait.source +
-                                "' needs equally long phase, thigh_pitch and shank_pitch, phase rising from 0 to 1");
-  if (!(gait.contralateral_toe_off > 0.0 && gait.contralateral_toe_off + 1.0 - gait.ipsilateral_toe_off < gait.ipsilateral_toe_off &&
+                     "' needs equally long phase, thigh_pitch and shank_pitch, phase rising from 0 to 1");
+  if (!(gait.contralateral_toe_off > 0.0 &&
+        gait.contralateral_toe_off + 1.0 - gait.ipsilateral_toe_off < gait.ipsilateral_toe_off &&
         gait.ipsilateral_toe_off < 1.0))
     throw ModelError("LegMotion: HumanGait from '" + gait.source + "' has toe-off events out of order");
 }
 
-const char* const kJointNames[6] = {"support ankle", "support knee", "support hip", "swing hip", "swing knee", "swing ankle"};
+const char* const kJointNames[6] = {"support ankle", "support knee", "support hip",
+                                    "swing hip",     "swing knee",   "swing ankle"};
 
 // Every joint inside its limit at every checked phase, or ParameterError ("step_length") naming the first
 // that is not.
 void check_joint_limits(const LegMotion& motion) {
   const double low[6] = {-LegMotion::kAnkleLimit, LegMotion::kKneeMin, -LegMotion::kHipLimit,
-                         -LegMotion::kHipLimit, LegMotion::kKneeMin, -LegMotion::kAnkleLimit};
+                         -LegMotion::kHipLimit,   LegMotion::kKneeMin, -LegMotion::kAnkleLimit};
   const double high[6] = {LegMotion::kAnkleLimit, LegMotion::kKneeMax, LegMotion::kHipLimit,
-                          LegMotion::kHipLimit, LegMotion::kKneeMax, LegMotion::kAnkleLimit};
+                          LegMotion::kHipLimit,   LegMotion::kKneeMax, LegMotion::kAnkleLimit};
   LegJoints joints;
   for (int k = 0; k < kCheckSamples; ++k) {
     const double s = k / double(kCheckSamples - 1);
@@ -440,8 +446,9 @@ void check_joint_limits(const LegMotion& motion) {
     for (int j = 0; j < 6; ++j)
       if (!(joints.q[j] >= low[j] && joints.q[j] <= high[j]))
         throw ParameterError("step_length", "step_length = " + number(motion.step_length()) + " m takes the " +
-                                    kJointNames[j] + " to " + number(joints.q[j]) + " rad at s = " + number(s) +
-                                    ", outside [" + number(low[j]) + ", " + number(high[j]) + "] rad for this LegGeometry");
+                                                kJointNames[j] + " to " + number(joints.q[j]) +
+                                                " rad at s = " + number(s) + ", outside [" + number(low[j]) + ", " +
+                                                number(high[j]) + "] rad for this LegGeometry");
   }
 }
 
@@ -451,9 +458,15 @@ double LegMotion::min_step_length(const LegGeometry& g) { return kMinLengthPerLe
 double LegMotion::max_step_length(const LegGeometry& g) { return kMaxLengthPerLeg * (g.thigh + g.shank); }
 
 LegMotion::LegMotion(const LegGeometry& geometry, const HumanGait& gait, double step_length, double step_period)
-    : length_(step_length), period_(step_period), rate_(1.0 / step_period), thigh_(geometry.thigh),
-      shank_(geometry.shank), ankle_x_(geometry.ankle_from_sole.x()), ankle_z_(geometry.ankle_from_sole.z()),
-      pelvis_to_hip_x_(geometry.hip_from_pelvis.x()), pelvis_to_hip_z_(geometry.hip_from_pelvis.z()) {
+    : length_(step_length),
+      period_(step_period),
+      rate_(1.0 / step_period),
+      thigh_(geometry.thigh),
+      shank_(geometry.shank),
+      ankle_x_(geometry.ankle_from_sole.x()),
+      ankle_z_(geometry.ankle_from_sole.z()),
+      pelvis_to_hip_x_(geometry.hip_from_pelvis.x()),
+      pelvis_to_hip_z_(geometry.hip_from_pelvis.z()) {
   check_geometry(geometry);
   check_range("step_length", step_length, {min_step_length(geometry), max_step_length(geometry)}, "m");
   check_range("step_period", step_period, {kMinPeriod, kMaxPeriod}, "s");
@@ -466,7 +479,8 @@ LegMotion::LegMotion(const LegGeometry& geometry, const HumanGait& gait, double 
   sole_x_ = scaled(unit.swing_advance, 2.0 * L, -L);
   sole_z_ = scaled(unit.swing_lift, kPeakClearance * (thigh_ + shank_), 0.0);
   hip_z_ = scaled(unit.pelvis_rise, rise, 0.0);
-  const double reach = std::sqrt(thigh_ * thigh_ + shank_ * shank_ + 2.0 * thigh_ * shank_ * std::cos(kStraightestKnee));
+  const double reach =
+      std::sqrt(thigh_ * thigh_ + shank_ * shank_ + 2.0 * thigh_ * shank_ * std::cos(kStraightestKnee));
   hip_z_.c[0] += hip_height_offset(hip_x_, hip_z_, sole_x_, sole_z_, {ankle_x_, ankle_z_}, reach, L);
   check_joint_limits(*this);
 }
@@ -490,8 +504,8 @@ void LegMotion::at(double t, LegJoints& out) const {
   const PathPoint support_ankle{ankle_x_, ankle_z_, 0.0, 0.0, 0.0, 0.0};
   put_leg(leg_inverse_kinematics(thigh_, shank_, minus(hip, support_ankle)), leg_joint::support_hip,
           leg_joint::support_knee, leg_joint::support_ankle, out);
-  put_leg(leg_inverse_kinematics(thigh_, shank_, minus(hip, swing_ankle)), leg_joint::swing_hip,
-          leg_joint::swing_knee, leg_joint::swing_ankle, out);
+  put_leg(leg_inverse_kinematics(thigh_, shank_, minus(hip, swing_ankle)), leg_joint::swing_hip, leg_joint::swing_knee,
+          leg_joint::swing_ankle, out);
 }
 
 }  // namespace bopbop

@@ -32,10 +32,10 @@ namespace bopbop {
 /// phase of the cycle (0 = this leg's heel strike, 1 = its next one), in BopBop's convention (above).
 /// The three vectors have one entry per sample, the same number.
 struct HumanGait {
-  std::string source;               // the file it was read from
-  std::vector<double> phase;        // strictly increasing, from 0 to 1
-  std::vector<double> thigh_pitch;  // rad; = -(the file's thigh angle from vertical, + = distal end forward)
-  std::vector<double> shank_pitch;  // rad; the same for the shank
+  std::string source;                  // the file it was read from
+  std::vector<double> phase;           // strictly increasing, from 0 to 1
+  std::vector<double> thigh_pitch;     // rad; = -(the file's thigh angle from vertical, + = distal end forward)
+  std::vector<double> shank_pitch;     // rad; the same for the shank
   double contralateral_toe_off = 0.0;  // phase at which the other foot leaves the ground (single support starts)
   double ipsilateral_toe_off = 0.0;    // phase at which this foot leaves the ground (its swing starts)
 };
@@ -108,17 +108,17 @@ class LegMotion {
   static constexpr double kMinPeriod = 0.3, kMaxPeriod = 2.0;
 
   /// The joint limits the motion is checked against at construction (rad).
-  static constexpr double kHipLimit = 1.2;                 // |hip| <= 1.2
+  static constexpr double kHipLimit = 1.2;                  // |hip| <= 1.2
   static constexpr double kKneeMin = 0.05, kKneeMax = 2.3;  // flexion, kept off the straight-leg singularity
-  static constexpr double kAnkleLimit = 0.8;               // |ankle| <= 0.8
+  static constexpr double kAnkleLimit = 0.8;                // |ankle| <= 0.8
 
  private:
   PathPoint hip_path(double t) const;
 
   double length_, period_, rate_;  // rate_ = 1 / T = ds/dt
   double thigh_, shank_;
-  double ankle_x_, ankle_z_;  // LegGeometry::ankle_from_sole, sagittal
-  double pelvis_to_hip_x_, pelvis_to_hip_z_;  // LegGeometry::hip_from_pelvis, sagittal (zero for BopBop)
+  double ankle_x_, ankle_z_;                         // LegGeometry::ankle_from_sole, sagittal
+  double pelvis_to_hip_x_, pelvis_to_hip_z_;         // LegGeometry::hip_from_pelvis, sagittal (zero for BopBop)
   PhasePolynomial hip_x_, hip_z_, sole_x_, sole_z_;  // m, functions of s
 };
 

@@ -38,9 +38,14 @@ inline double lateral_sign(Side s) { return s == Side::right ? 1.0 : -1.0; }
 
 /// The 8 actuated joints, in the order of every 8-vector of joint quantities (the "actuated order").
 enum Actuated : int {
-  right_ankle_pitch, right_knee_pitch, right_hip_pitch,
-  left_ankle_pitch, left_knee_pitch, left_hip_pitch,
-  waist_pitch, waist_roll,
+  right_ankle_pitch,
+  right_knee_pitch,
+  right_hip_pitch,
+  left_ankle_pitch,
+  left_knee_pitch,
+  left_hip_pitch,
+  waist_pitch,
+  waist_roll,
   kActuated
 };
 /// Their URDF names, indexed by Actuated.
@@ -70,17 +75,17 @@ struct Box {
 /// A URDF link as BopBop keeps it.
 struct Link {
   std::string name;
-  Inertia inertia;          // in the link frame (zero mass for a massless link)
+  Inertia inertia;           // in the link frame (zero mass for a massless link)
   std::vector<Box> visuals;  // what the viewer draws
 };
 
 /// A URDF revolute joint: child frame = parent frame * origin * rotation(axis, q).
 struct Joint {
   std::string name;
-  int parent = -1, child = -1;  // link indices
-  Pose origin = Pose::Identity();  // the joint frame in the parent link's frame
-  Vec3 axis = Vec3::UnitY();    // unit, in the joint frame
-  double lower = 0.0, upper = 0.0;  // rad
+  int parent = -1, child = -1;          // link indices
+  Pose origin = Pose::Identity();       // the joint frame in the parent link's frame
+  Vec3 axis = Vec3::UnitY();            // unit, in the joint frame
+  double lower = 0.0, upper = 0.0;      // rad
   double effort = 0.0, velocity = 0.0;  // N m, rad/s (URDF <limit>)
 };
 
@@ -98,10 +103,10 @@ struct Sole {
 /// What the prescribed leg kinematics need of the body: sagittal lengths of one leg and the
 /// lateral spacing of the legs (the two legs are mirror images).
 struct LegGeometry {
-  double thigh = 0.0;         // hip to knee (m)
-  double shank = 0.0;         // knee to ankle (m)
+  double thigh = 0.0;                   // hip to knee (m)
+  double shank = 0.0;                   // knee to ankle (m)
   Vec3 ankle_from_sole = Vec3::Zero();  // ankle joint seen from the sole centre, flat foot (m)
-  double hip_width = 0.0;     // distance between the two hip joints along y (m)
+  double hip_width = 0.0;               // distance between the two hip joints along y (m)
   Vec3 hip_from_pelvis = Vec3::Zero();  // the right hip joint in the pelvis frame (m; left: y mirrored)
 };
 
@@ -112,8 +117,16 @@ struct LegGeometry {
 constexpr int kDof = 10;
 /// The tree's dofs, in the tree order of every kDof-vector (VecN).
 enum TreeDof : int {
-  floor_roll, floor_pitch, support_ankle, support_knee, support_hip,
-  tree_waist_pitch, tree_waist_roll, swing_hip, swing_knee, swing_ankle
+  floor_roll,
+  floor_pitch,
+  support_ankle,
+  support_knee,
+  support_hip,
+  tree_waist_pitch,
+  tree_waist_roll,
+  swing_hip,
+  swing_knee,
+  swing_ankle
 };
 
 /// Body j of the tree is the body joint j moves. Its frame is the joint frame, rotated by q_j.
@@ -141,13 +154,13 @@ struct Model {
   std::vector<Link> links;
   std::array<Joint, kActuated> joints;  // in the actuated order
   int pelvis = -1, trunk = -1;
-  std::array<int, 2> foot{{-1, -1}};    // link index by Side
-  Sole sole;                             // the same for both feet (left is the mirror)
-  int pen_link = -1;                     // the link carrying the pen frame (the trunk)
-  Pose pen = Pose::Identity();           // the pen frame in pen_link's frame (top of the trunk)
+  std::array<int, 2> foot{{-1, -1}};  // link index by Side
+  Sole sole;                          // the same for both feet (left is the mirror)
+  int pen_link = -1;                  // the link carrying the pen frame (the trunk)
+  Pose pen = Pose::Identity();        // the pen frame in pen_link's frame (top of the trunk)
   LegGeometry leg;
-  double mass = 0.0;                     // total (kg)
-  std::array<SupportTree, 2> tree;       // by Side
+  double mass = 0.0;                // total (kg)
+  std::array<SupportTree, 2> tree;  // by Side
 
   /// The tree for support foot `s`.
   const SupportTree& support_tree(Side s) const { return tree[static_cast<int>(s)]; }

@@ -23,8 +23,7 @@ double h1(double s) { return s - s * s * s * (6.0 - s * (8.0 - 3.0 * s)); }
 double h1_rate(double s) { return 1.0 - s * s * (18.0 - s * (32.0 - 15.0 * s)); }
 
 // The tree's q and q̇: the held foot's locked angles, rate 0, and the actuated joints.
-void tree_vectors(const SupportTree& tree, const VecA& q, const VecA& qd, const Vec2& floor, VecN& qt,
-                  VecN& qdt) {
+void tree_vectors(const SupportTree& tree, const VecA& q, const VecA& qd, const Vec2& floor, VecN& qt, VecN& qdt) {
   qt.setZero();
   qdt.setZero();
   qt[floor_roll] = floor[0];
@@ -233,8 +232,7 @@ void MotionCoordinator::sample() {
     why << "the support foot lifts off: the floor would have to pull it down with " << -fz << " N";
   else if (off_sole)
     why << "the ZMP left the " << side_name(support_) << " sole: (" << zmp_.x() << ", " << zmp_.y()
-        << ") m from its centre, outside +-" << 0.5 * model_.sole.length << " by +-" << 0.5 * model_.sole.width
-        << " m";
+        << ") m from its centre, outside +-" << 0.5 * model_.sole.length << " by +-" << 0.5 * model_.sole.width << " m";
   else
     why << "the trunk falls over (waist pitch " << q_[waist_pitch] << ", roll " << q_[waist_roll] << " rad)";
   fall(why.str() + at_time(time_));

@@ -10,8 +10,8 @@
 // nominal, which for a left-support step is the solved right-support step mirrored (legs swapped,
 // waist roll negated: W = diag(+1, -1) on (pitch, roll)).
 #include "nominal.hpp"
-#include "zmp.hpp"
 #include "world.hpp"
+#include "zmp.hpp"
 
 #include <limits>
 #include <memory>
@@ -24,7 +24,7 @@ namespace bopbop {
 /// whatever the joint's inertia; on the nominal e = ė = 0 and the correction is exactly zero.
 struct TrackingGains {
   double frequency = 10.0;  // Hz, w = 2 pi frequency
-  double damping = 1.0;    // zeta: critically damped
+  double damping = 1.0;     // zeta: critically damped
 };
 
 /// How the Motion Coordinator integrates and what it feeds back.
@@ -36,9 +36,9 @@ struct OnlineSettings {
 };
 
 /// Limits of a push on the trunk (the Director refuses others): the force's norm (N)...
-constexpr double kMaxPushForce = 1000.0;    // N
+constexpr double kMaxPushForce = 1000.0;  // N
 /// ... and its duration (s).
-constexpr double kMaxPushDuration = 5.0;    // s
+constexpr double kMaxPushDuration = 5.0;  // s
 
 /// How far a landing may miss the ground and still be taken as a foot put down flat (m, rad).
 constexpr double kLandingHeight = 0.005, kLandingTilt = 0.05;
@@ -46,7 +46,7 @@ constexpr double kLandingHeight = 0.005, kLandingTilt = 0.05;
 /// Each link's world pose at a step boundary, from the old support tree and from the new one:
 /// continuity of the walk is that these agree.
 struct Boundary {
-  double time = -1.0;  // s, -1 before the first boundary
+  double time = -1.0;               // s, -1 before the first boundary
   std::vector<Pose> before, after;  // one per Model::links entry
 };
 
@@ -145,8 +145,8 @@ class MotionCoordinator {
   const SupportTree& tree() const { return model_.support_tree(support_); }
   void start(std::shared_ptr<const Nominal> gait);
   void substep(double t0, double dt, bool pushed);
-  bool evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd, ForwardDynamicsData& d,
-                VecA& qdd, VecA& torque, VecA& fb, Vec6* floor) const;
+  bool evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd, ForwardDynamicsData& d, VecA& qdd,
+                VecA& torque, VecA& fb, Vec6* floor) const;
   void reference_at(double t, int segment, NominalPoint& out) const;
   void sample();
   void step_boundary(double t);
@@ -158,10 +158,10 @@ class MotionCoordinator {
   const Model& model_;
   const World& world_;
   OnlineSettings settings_;
-  double omega_;  // rad/s, 2 pi gains.frequency
+  double omega_;                                 // rad/s, 2 pi gains.frequency
   std::array<std::vector<Carrier>, 2> carrier_;  // by support side, one per link
   std::array<Vec3, 2> sole_centre_;              // in each foot's link frame, by side
-  double ankle_compensation_;  // support-ankle reference change per rad of held-foot pitch
+  double ankle_compensation_;                    // support-ankle reference change per rad of held-foot pitch
 
   std::shared_ptr<const Nominal> gait_, next_;
   long cycles_ = 0;

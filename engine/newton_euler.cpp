@@ -68,8 +68,10 @@ VecTree inverse_dynamics(const SupportTree& tree, const VecTree& q, const VecTre
     const TreeBody& b = tree.body[i];
     tau[i] = b.axis.dot(d.f[i].head<3>());
     const Vec6 f_parent = d.X[i].transpose() * d.f[i];
-    if (b.parent >= 0) d.f[b.parent] += f_parent;
-    else d.floor_wrench += f_parent;
+    if (b.parent >= 0)
+      d.f[b.parent] += f_parent;
+    else
+      d.floor_wrench += f_parent;
   }
   return tau;
 }

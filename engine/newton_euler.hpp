@@ -15,9 +15,9 @@ using VecTree = Eigen::Matrix<double, kDof, 1>;
 
 /// What inverse_dynamics() writes: per tree body, in the body's own frame.
 struct NewtonEulerData {
-  std::array<Mat6, kDof> X;   // parent-to-body motion transform ^iX_lambda(i)
+  std::array<Mat6, kDof> X;        // parent-to-body motion transform ^iX_lambda(i)
   std::array<Vec6, kDof> v, a, f;  // velocity, acceleration (gravity as an upward floor acceleration), wrench
-  Vec6 floor_wrench;          // [moment about the support-frame origin; force] the floor exerts on the robot
+  Vec6 floor_wrench;               // [moment about the support-frame origin; force] the floor exerts on the robot
 };
 
 /// tau = RNEA(q, q̇, q̈) with gravity (0, 0, -g) when `gravity` is true. Also fills floor_wrench.

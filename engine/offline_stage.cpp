@@ -83,8 +83,8 @@ void check_trunk_limits(const Model& model, const Samples& samples) {
       const double q = samples.q[k][j];
       if (q >= joint.lower && q <= joint.upper) continue;
       std::ostringstream out;
-      out << "the trunk leaves its joint limits: " << joint.name << " reaches " << q << " rad at t = "
-          << samples.t[k] << " s (limits " << joint.lower << " to " << joint.upper << " rad)";
+      out << "the trunk leaves its joint limits: " << joint.name << " reaches " << q << " rad at t = " << samples.t[k]
+          << " s (limits " << joint.lower << " to " << joint.upper << " rad)";
       throw InfeasibleGait(out.str());
     }
   }
@@ -170,10 +170,10 @@ Solution solve_gait(const Model& model, const HumanGait& human, const GaitParame
   const std::size_t n_samples = static_cast<std::size_t>(gait.step_period * options.rate) + 2;
   TrunkSamples trunk;
   trunk.reserve(n_samples);
-  const PeriodicGait periodic =
-      options.warm_start ? solve_periodic(flow, options.shooting, options.warm_start->initial_state,
-                                          options.warm_start->sensitivity, interval, trunk)
-                         : solve_periodic(flow, options.shooting, interval, trunk);
+  const PeriodicGait periodic = options.warm_start
+                                    ? solve_periodic(flow, options.shooting, options.warm_start->initial_state,
+                                                     options.warm_start->sensitivity, interval, trunk)
+                                    : solve_periodic(flow, options.shooting, interval, trunk);
   if (!periodic.converged) throw InfeasibleGait("no periodic gait found: " + periodic.reason);
   sol.initial_state = periodic.initial;
   sol.sensitivity = periodic.sensitivity;

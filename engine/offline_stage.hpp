@@ -17,8 +17,8 @@ Robot load_robot(const std::string& models_dir);
 
 /// How solve_gait() samples its result and where it starts.
 struct SolveOptions {
-  double rate = 250.0;                  // Hz, samples per second of the output
-  const Solution* warm_start = nullptr; // a neighbouring solved gait to start Newton from
+  double rate = 250.0;                   // Hz, samples per second of the output
+  const Solution* warm_start = nullptr;  // a neighbouring solved gait to start Newton from
   ShootingSettings shooting;
   static constexpr Range kRate{10.0, 5000.0};  // Hz, accepted rates
 };

@@ -118,8 +118,10 @@ bool shoot_multiple(MultipleShooting& ms, StepFlow& flow, Eigen::VectorXd& Z, do
 bool full_step(StepFlow& flow, Vec4& z, TrunkSamples* record, double sample_interval) {
   if (!record) return flow.advance(0.0, flow.period(), z);
   record->clear();
-  return flow.sample(z, sample_interval, [record](double t, const Vector<2>& q, const Vector<2>& qd,
-                                                  const Vector<2>& qdd) { record->add(t, q, qd, qdd); });
+  return flow.sample(z, sample_interval,
+                     [record](double t, const Vector<2>& q, const Vector<2>& qd, const Vector<2>& qdd) {
+                       record->add(t, q, qd, qdd);
+                     });
 }
 
 // The paper's Newton loop (equations 12 to 14): correct z(0) by (U - W)^-1 (W z(0) - z(T)) until
@@ -214,8 +216,9 @@ bool StepFlow::advance_with_sensitivity(double t_a, double t_b, Vec4& z, Mat4& M
     }
     return true;
   };
-  const CashKarpStatus status = integrate(rhs, t_a, t_b, y, 0.0, system_.breakpoints(), system_.breakpoint_count(),
-                                          [](double, const Bundle&) {}, settings_, stats_);
+  const CashKarpStatus status = integrate(
+      rhs, t_a, t_b, y, 0.0, system_.breakpoints(), system_.breakpoint_count(), [](double, const Bundle&) {}, settings_,
+      stats_);
   if (!check(status)) return false;
   z = y.head<4>();
   for (int i = 0; i < 4; ++i) M.col(i) = (y.segment<4>(4 * (i + 1)) - z) / fd;

@@ -13,11 +13,11 @@ namespace bopbop {
 /// How solve_periodic() shoots: tolerances, iteration bound, multiple-shooting nodes and the
 /// integration settings. The trunk state z = [qx; q̇x] is in rad and rad/s.
 struct ShootingSettings {
-  double tolerance = 1e-9;     // converged when max |W z(0) - z(T)| is below it (rad, rad/s)
-  int max_iterations = 40;     // Newton iterations over all phases
-  int nodes = 6;               // multiple-shooting intervals for a cold start: each is short enough
-                               // (T/6) that the trunk's instability grows an error only a few times
-  double fd_step = 1e-6;       // finite-difference perturbation of the initial state (rad, rad/s)
+  double tolerance = 1e-9;       // converged when max |W z(0) - z(T)| is below it (rad, rad/s)
+  int max_iterations = 40;       // Newton iterations over all phases
+  int nodes = 6;                 // multiple-shooting intervals for a cold start: each is short enough
+                                 // (T/6) that the trunk's instability grows an error only a few times
+  double fd_step = 1e-6;         // finite-difference perturbation of the initial state (rad, rad/s)
   double coarse_rel_tol = 1e-7;  // integration tolerance while multiple shooting closes its gaps
   /// The final single shooting and the samples. rel_tol 1e-9 keeps the integration's own error
   /// on the step's end state (about 6e-10 on the reference gait) below the periodicity tolerance.

@@ -70,8 +70,8 @@ bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qx
   const double det = eq_.Phi.determinant();
   if (!(std::abs(det) > 1e-12 * eq_.Phi.squaredNorm()) || !std::isfinite(det)) {
     std::ostringstream out;
-    out << "the ZMP equations are singular (det Phi = " << det << ") at t = " << t << " s with waist pitch "
-        << qx[0] << " rad, waist roll " << qx[1] << " rad";
+    out << "the ZMP equations are singular (det Phi = " << det << ") at t = " << t << " s with waist pitch " << qx[0]
+        << " rad, waist roll " << qx[1] << " rad";
     failure_ = out.str();
     return false;
   }

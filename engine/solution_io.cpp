@@ -27,10 +27,16 @@ ZmpSchedule schedule_from_json(const json& j) {
     seg.y = 0.0;
     bool has_until = false, has_x = false;
     for (const auto& [key, value] : item.items()) {
-      if (key == "until") { seg.until = number_field(value, name + ".until"); has_until = true; }
-      else if (key == "x") { seg.x = number_field(value, name + ".x"); has_x = true; }
-      else if (key == "y") seg.y = number_field(value, name + ".y");
-      else throw ParameterError(name + "." + key, "unknown field " + name + "." + key + " (accepted: until, x, y)");
+      if (key == "until") {
+        seg.until = number_field(value, name + ".until");
+        has_until = true;
+      } else if (key == "x") {
+        seg.x = number_field(value, name + ".x");
+        has_x = true;
+      } else if (key == "y")
+        seg.y = number_field(value, name + ".y");
+      else
+        throw ParameterError(name + "." + key, "unknown field " + name + "." + key + " (accepted: until, x, y)");
     }
     if (!has_until) throw ParameterError(name + ".until", name + ".until is required");
     if (!has_x) throw ParameterError(name + ".x", name + ".x is required");
@@ -51,10 +57,14 @@ GaitParameters gait_from_json(const json& j, const GaitParameters& base) {
   if (!j.is_object()) throw ParameterError("", "the gait must be a JSON object");
   GaitParameters gait = base;
   for (const auto& [key, value] : j.items()) {
-    if (key == "step_period") gait.step_period = number_field(value, key);
-    else if (key == "step_length") gait.step_length = number_field(value, key);
-    else if (key == "zmp_schedule") gait.zmp_schedule = schedule_from_json(value);
-    else throw ParameterError(key, "unknown field " + key + " (accepted: step_period, step_length, zmp_schedule)");
+    if (key == "step_period")
+      gait.step_period = number_field(value, key);
+    else if (key == "step_length")
+      gait.step_length = number_field(value, key);
+    else if (key == "zmp_schedule")
+      gait.zmp_schedule = schedule_from_json(value);
+    else
+      throw ParameterError(key, "unknown field " + key + " (accepted: step_period, step_length, zmp_schedule)");
   }
   return gait;
 }
@@ -65,18 +75,43 @@ json gait_to_json(const GaitParameters& gait) {
   return {{"step_period", gait.step_period}, {"step_length", gait.step_length}, {"zmp_schedule", schedule}};
 }
 
-const std::vector<const char*> kSummaryFields = {
-    "iterations", "residual", "mean_power", "peak_power", "mean_positive_power", "mean_signed_power",
-    "energy_per_step", "energy_per_metre", "trunk_pitch_mean", "trunk_pitch_max", "trunk_roll_max",
-    "trunk_inclination_mean", "pen_lateral_excursion", "pen_forward_excursion", "zmp_deviation_max",
-    "evaluations", "solve_time"};
+const std::vector<const char*> kSummaryFields = {"iterations",
+                                                 "residual",
+                                                 "mean_power",
+                                                 "peak_power",
+                                                 "mean_positive_power",
+                                                 "mean_signed_power",
+                                                 "energy_per_step",
+                                                 "energy_per_metre",
+                                                 "trunk_pitch_mean",
+                                                 "trunk_pitch_max",
+                                                 "trunk_roll_max",
+                                                 "trunk_inclination_mean",
+                                                 "pen_lateral_excursion",
+                                                 "pen_forward_excursion",
+                                                 "zmp_deviation_max",
+                                                 "evaluations",
+                                                 "solve_time"};
 
 namespace {
 std::array<double, 17> summary_values(const Summary& s) {
-  return {static_cast<double>(s.iterations), s.residual, s.mean_power, s.peak_power, s.mean_positive_power,
-          s.mean_signed_power, s.energy_per_step, s.energy_per_metre, s.trunk_pitch_mean, s.trunk_pitch_max,
-          s.trunk_roll_max, s.trunk_inclination_mean, s.pen_lateral_excursion, s.pen_forward_excursion,
-          s.zmp_deviation_max, static_cast<double>(s.evaluations), s.solve_time};
+  return {static_cast<double>(s.iterations),
+          s.residual,
+          s.mean_power,
+          s.peak_power,
+          s.mean_positive_power,
+          s.mean_signed_power,
+          s.energy_per_step,
+          s.energy_per_metre,
+          s.trunk_pitch_mean,
+          s.trunk_pitch_max,
+          s.trunk_roll_max,
+          s.trunk_inclination_mean,
+          s.pen_lateral_excursion,
+          s.pen_forward_excursion,
+          s.zmp_deviation_max,
+          static_cast<double>(s.evaluations),
+          s.solve_time};
 }
 }  // namespace
 

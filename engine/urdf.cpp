@@ -49,8 +49,7 @@ std::string number(double value) {
 std::string read_text(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw ModelError(path + ": no such file");
-  if (!std::filesystem::is_regular_file(path, error))
-    throw ModelError(path + ": not a regular file");
+  if (!std::filesystem::is_regular_file(path, error)) throw ModelError(path + ": not a regular file");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw ModelError(path + ": cannot open the file: " + std::strerror(errno));
   std::ostringstream text;
@@ -96,10 +95,9 @@ std::set<std::string> joint_names_in_xml(const std::string& path, const std::str
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (document.Error()) {
-    const std::string where = document.ErrorRow() > 0
-                                  ? " at line " + std::to_string(document.ErrorRow()) +
-                                        ", column " + std::to_string(document.ErrorCol())
-                                  : std::string();  // an empty document has no position
+    const std::string where = document.ErrorRow() > 0 ? " at line " + std::to_string(document.ErrorRow()) +
+                                                            ", column " + std::to_string(document.ErrorCol())
+                                                      : std::string();  // an empty document has no position
     throw ModelError(path + ": malformed XML" + where + ": " + document.ErrorDesc());
   }
   std::set<std::string> names;
@@ -131,9 +129,7 @@ class UrdfdomLog final : public console_bridge::OutputHandler {
   ~UrdfdomLog() override { console_bridge::restorePreviousOutputHandler(); }
   UrdfdomLog(const UrdfdomLog&) = delete;
   UrdfdomLog& operator=(const UrdfdomLog&) = delete;
-  void log(const std::string& text, console_bridge::LogLevel, const char*, int) override {
-    lines.push_back(text);
-  }
+  void log(const std::string& text, console_bridge::LogLevel, const char*, int) override { lines.push_back(text); }
   std::vector<std::string> lines;
 };
 
@@ -155,10 +151,8 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path, const std::str
   }
   if (urdf) return urdf;
   std::string what = path + ": not a valid URDF (urdfdom: " +
-                     (messages.empty() ? std::string("no reason given") : join(messages, "; ")) +
-                     ")";
-  if (const std::string missing = missing_joints(xml_joints); !missing.empty())
-    what += "; " + missing;
+                     (messages.empty() ? std::string("no reason given") : join(messages, "; ")) + ")";
+  if (const std::string missing = missing_joints(xml_joints); !missing.empty()) what += "; " + missing;
   throw ModelError(what);
 }
 
@@ -185,8 +179,7 @@ void check_joint_types(const urdf::ModelInterface& urdf, Problems& problems) {
     const urdf::Joint* joint = find_joint(urdf, j);
     if (!joint) continue;  // reported as missing
     if (joint->type != urdf::Joint::REVOLUTE)
-      problems.push_back(joint->name + " is " + joint_type_name(joint->type) +
-                         ", BopBop needs a revolute joint");
+      problems.push_back(joint->name + " is " + joint_type_name(joint->type) + ", BopBop needs a revolute joint");
     const auto& a = joint->axis;
     if (a.x * a.x + a.y * a.y + a.z * a.z < 1e-24) problems.push_back(joint->name + " has no axis");
     if (joint->limits && !(joint->limits->lower <= joint->limits->upper))
@@ -201,31 +194,31 @@ void check_masses(const urdf::ModelInterface& urdf, Problems& problems) {
   for (const auto& [name, link] : urdf.links_) {
     if (!link->inertial) continue;
     const double mass = link->inertial->mass;
-    if (mass < 0.0) problems.push_back("link " + name + " has a negative mass, " + number(mass) + " kg");
-    else total += mass;
+    if (mass < 0.0)
+      problems.push_back("link " + name + " has a negative mass, " + number(mass) + " kg");
+    else
+      total += mass;
   }
   if (!(total > 0.0)) problems.emplace_back("the links have no mass");
 }
 
 // Joint `actuated` must hang from the child (or the parent) link of joint `base`.
-void require_parent(const urdf::ModelInterface& urdf, int actuated, int base, bool base_child,
-                    Problems& problems) {
+void require_parent(const urdf::ModelInterface& urdf, int actuated, int base, bool base_child, Problems& problems) {
   const urdf::Joint* joint = find_joint(urdf, actuated);
   const urdf::Joint* on = find_joint(urdf, base);
   if (!joint || !on) return;  // reported as missing
   const std::string& link = base_child ? on->child_link_name : on->parent_link_name;
   if (joint->parent_link_name != link)
-    problems.push_back(joint->name + " hangs from " + joint->parent_link_name +
-                       "; BopBop needs it on " + link + " (" + on->name + "'s " +
-                       (base_child ? "child" : "parent") + ")");
+    problems.push_back(joint->name + " hangs from " + joint->parent_link_name + "; BopBop needs it on " + link + " (" +
+                       on->name + "'s " + (base_child ? "child" : "parent") + ")");
 }
 
 // Pelvis at the root; waist pitch, then roll, to the trunk; on either side hip, knee and ankle.
 void check_topology(const urdf::ModelInterface& urdf, Problems& problems) {
   if (const urdf::Joint* pitch = find_joint(urdf, waist_pitch);
       pitch && urdf.getRoot()->name != pitch->parent_link_name)
-    problems.push_back("the root link is " + urdf.getRoot()->name + "; BopBop needs " +
-                       pitch->parent_link_name + " (waist_pitch's parent, the pelvis)");
+    problems.push_back("the root link is " + urdf.getRoot()->name + "; BopBop needs " + pitch->parent_link_name +
+                       " (waist_pitch's parent, the pelvis)");
   require_parent(urdf, waist_roll, waist_pitch, true, problems);
   for (Side s : {Side::right, Side::left}) {
     require_parent(urdf, hip_of(s), waist_pitch, false, problems);
@@ -238,18 +231,17 @@ void check_topology(const urdf::ModelInterface& urdf, Problems& problems) {
 void check_pen(const urdf::ModelInterface& urdf, Problems& problems) {
   const urdf::LinkConstSharedPtr pen = urdf.getLink(kPenLink);
   if (!pen) {
-    problems.emplace_back("no link \"pen\" (the frame at the top of the trunk: a massless link on a "
-                          "fixed joint from the trunk)");
+    problems.emplace_back(
+        "no link \"pen\" (the frame at the top of the trunk: a massless link on a "
+        "fixed joint from the trunk)");
     return;
   }
   const urdf::Joint* roll = find_joint(urdf, waist_roll);
   const urdf::Joint* joint = pen->parent_joint.get();
-  if (roll && (!joint || joint->type != urdf::Joint::FIXED ||
-               joint->parent_link_name != roll->child_link_name))
+  if (roll && (!joint || joint->type != urdf::Joint::FIXED || joint->parent_link_name != roll->child_link_name))
     problems.push_back("the pen link must hang from the trunk (" + roll->child_link_name +
                        ", waist_roll's child) on a fixed joint");
-  if (pen->inertial && pen->inertial->mass != 0.0)
-    problems.emplace_back("the pen link must be massless");
+  if (pen->inertial && pen->inertial->mass != 0.0) problems.emplace_back("the pen link must be massless");
 }
 
 // Only the 8 actuated joints and the pen's fixed joint: anything else the trees would not carry.
@@ -279,9 +271,8 @@ void check_soles(const urdf::ModelInterface& urdf, Problems& problems) {
     const auto& collisions = foot->collision_array;
     const std::string where = foot->name + " (" + ankle->name + "'s child)";
     if (collisions.size() != 1 || collisions[0]->geometry->type != urdf::Geometry::BOX)
-      problems.push_back(where + " needs one collision box, the sole; it has " +
-                         std::to_string(collisions.size()) + " collision element(s)" +
-                         (collisions.size() == 1 ? ", not a box" : ""));
+      problems.push_back(where + " needs one collision box, the sole; it has " + std::to_string(collisions.size()) +
+                         " collision element(s)" + (collisions.size() == 1 ? ", not a box" : ""));
     else if (!is_unrotated(collisions[0]->origin))
       problems.push_back(where + ": the sole (collision box) must not be rotated");
   }
@@ -295,13 +286,11 @@ void check_visuals(const urdf::ModelInterface& urdf, Problems& problems) {
         problems.push_back("link " + name + " has a visual that is not a box");
 }
 
-void check_structure(const std::string& path, const std::string& text,
-                     const urdf::ModelInterface& urdf) {
+void check_structure(const std::string& path, const std::string& text, const urdf::ModelInterface& urdf) {
   Problems problems;
   std::set<std::string> present;
   for (const auto& entry : urdf.joints_) present.insert(entry.first);
-  if (const std::string missing = missing_joints(present); !missing.empty())
-    problems.push_back(missing);
+  if (const std::string missing = missing_joints(present); !missing.empty()) problems.push_back(missing);
   check_joint_types(urdf, problems);
   check_masses(urdf, problems);
   check_topology(urdf, problems);
@@ -323,8 +312,7 @@ Pose to_pose(const urdf::Pose& p) {
   Pose pose = Pose::Identity();
   pose.translation() = to_vec(p.position);
   pose.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized()
-          .toRotationMatrix();
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   return pose;
 }
 
@@ -334,21 +322,16 @@ Inertia to_inertia(const urdf::Inertial* inertial) {
   if (!inertial) return {};  // a massless link
   const Pose origin = to_pose(inertial->origin);
   Mat3 tensor;
-  tensor << inertial->ixx, inertial->ixy, inertial->ixz,
-            inertial->ixy, inertial->iyy, inertial->iyz,
-            inertial->ixz, inertial->iyz, inertial->izz;
-  return {inertial->mass, origin.translation(),
-          origin.linear() * tensor * origin.linear().transpose()};
+  tensor << inertial->ixx, inertial->ixy, inertial->ixz, inertial->ixy, inertial->iyy, inertial->iyz, inertial->ixz,
+      inertial->iyz, inertial->izz;
+  return {inertial->mass, origin.translation(), origin.linear() * tensor * origin.linear().transpose()};
 }
 
-Vec3 box_size(const urdf::Geometry& geometry) {
-  return to_vec(static_cast<const urdf::Box&>(geometry).dim);
-}
+Vec3 box_size(const urdf::Geometry& geometry) { return to_vec(static_cast<const urdf::Box&>(geometry).dim); }
 
 std::vector<Box> box_visuals(const urdf::Link& link) {
   std::vector<Box> boxes;
-  for (const auto& visual : link.visual_array)
-    boxes.push_back({box_size(*visual->geometry), to_pose(visual->origin)});
+  for (const auto& visual : link.visual_array) boxes.push_back({box_size(*visual->geometry), to_pose(visual->origin)});
   return boxes;
 }
 
@@ -389,8 +372,7 @@ Sole sole_of(const urdf::ModelInterface& urdf, const Model& model, Side s) {
 // "height=1 m mass=30 kg hip_width=0.1 H".
 std::string body_description(const std::string& text) {
   const std::size_t start = text.find(kBodyTag) + std::strlen(kBodyTag);
-  const std::string line = text.substr(start, std::min(text.find('\n', start),
-                                                       text.find("-->", start)) - start);
+  const std::string line = text.substr(start, std::min(text.find('\n', start), text.find("-->", start)) - start);
   const std::size_t first = line.find_first_not_of(" \t");
   const std::size_t last = line.find_last_not_of(" \t\r");
   return first == std::string::npos ? std::string() : line.substr(first, last - first + 1);
@@ -469,8 +451,8 @@ LegGeometry leg_geometry(const Model& model) {
 // waist, the swing leg from the hip down.
 std::array<int, kDof - 2> tree_joints(Side support) {
   const Side swing = other(support);
-  return {ankle_of(support), knee_of(support), hip_of(support), waist_pitch, waist_roll,
-          hip_of(swing), knee_of(swing), ankle_of(swing)};
+  return {ankle_of(support), knee_of(support), hip_of(support), waist_pitch,
+          waist_roll,        hip_of(swing),    knee_of(swing),  ankle_of(swing)};
 }
 
 // A link's mass properties in the frame of the body carrying it, X = link in body:
@@ -520,8 +502,7 @@ TreeBody walk_joint(const Model& model, int actuated, const std::vector<Carrier>
 // Dofs 0 and 1, the foot-floor pseudo-joints: roll about x (a massless body), then pitch about
 // y carrying the support foot, flat with its sole centre at the origin: the foot frame sits at
 // -(sole centre) in the support-foot frame.
-void add_floor_joints(const Model& model, Side support, SupportTree& tree,
-                      std::vector<Carrier>& carrier) {
+void add_floor_joints(const Model& model, Side support, SupportTree& tree, std::vector<Carrier>& carrier) {
   TreeBody& roll = tree.body[floor_roll];
   roll.axis = Vec3::UnitX();
   TreeBody& pitch = tree.body[floor_pitch];

@@ -31,18 +31,16 @@ struct ApiContext {
   SweepJobs& sweeps;
   PresetStore& presets;
   const ApiLimits& limits;
-  Workers& workers;                            // solves and disk writes, off the I/O threads
-  http::CachedBody& figures;                   // GET /api/figures: two sweeps, made once
-  const http::ConnectionLimit& connections;    // for /api/stats
-  std::function<unsigned long()> requests;     // requests read since the start, for /api/stats
-  std::string session_id;                      // new per server start
-  std::string model_body;                      // GET /api/model, serialised once
-  std::string openapi_body;                    // GET /api/openapi.json, made by the Router from its table
+  Workers& workers;                          // solves and disk writes, off the I/O threads
+  http::CachedBody& figures;                 // GET /api/figures: two sweeps, made once
+  const http::ConnectionLimit& connections;  // for /api/stats
+  std::function<unsigned long()> requests;   // requests read since the start, for /api/stats
+  std::string session_id;                    // new per server start
+  std::string model_body;                    // GET /api/model, serialised once
+  std::string openapi_body;                  // GET /api/openapi.json, made by the Router from its table
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
-  double uptime() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  }
+  double uptime() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); }
 };
 
 /// One request being answered: the request, the {name} segments of its path, and the responder.

@@ -58,9 +58,7 @@ class JsonAppender {
   std::string& out_;
 };
 
-std::string quoted_key(const std::string& name) {
-  return nlohmann::json(name).dump() + ":";
-}
+std::string quoted_key(const std::string& name) { return nlohmann::json(name).dump() + ":"; }
 
 }  // namespace
 

@@ -21,9 +21,7 @@ void announce_error(ApiContext& context, const std::string& code, const std::str
 
 }  // namespace
 
-void get_gait(ApiContext& context, Call& call) {
-  call.respond(raw_json(*context.live.gait_body()));
-}
+void get_gait(ApiContext& context, Call& call) { call.respond(raw_json(*context.live.gait_body())); }
 
 // Partial bodies keep the fields of the latest gait accepted; the solve runs on a worker and only a
 // solved gait reaches the Director, so a refused one leaves the walk untouched.

@@ -18,9 +18,7 @@ LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solutio
                                DirectorRates rates)
     : broadcast_(broadcast), director_(robot, gait, rates), writer_(robot.model), walked_(gait) {}
 
-LiveSimulation::~LiveSimulation() {
-  stop();
-}
+LiveSimulation::~LiveSimulation() { stop(); }
 
 void LiveSimulation::start() {
   loop_ = std::thread([this] {

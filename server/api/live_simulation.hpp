@@ -2,9 +2,9 @@
 // The live walk the server hosts: the Director on a thread of its own running Director::run,
 // each frame serialised once and handed to the broadcast. Network handlers only post commands
 // to the Director's mailbox and read its status; nothing here runs inside a handler.
-#include "http/broadcast.hpp"
 #include "engine/director.hpp"
 #include "frame_json.hpp"
+#include "http/broadcast.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 

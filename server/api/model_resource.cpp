@@ -9,9 +9,7 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
+json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 // A placement: position (m) and orientation as a unit quaternion (w, x, y, z), as in the frames.
 json pose(const Pose& p) {
@@ -65,8 +63,6 @@ json model_to_json(const Model& model) {
           {"pen", {{"link", name(model.pen_link)}, {"origin", pose(model.pen)}}}};
 }
 
-void get_model(ApiContext& context, Call& call) {
-  call.respond(raw_json(context.model_body));
-}
+void get_model(ApiContext& context, Call& call) { call.respond(raw_json(context.model_body)); }
 
 }  // namespace bopbop::api

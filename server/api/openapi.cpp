@@ -1,10 +1,10 @@
 #include "openapi.hpp"
 
+#include "engine/solution_io.hpp"
 #include "http/access_control.hpp"
 #include "request_fields.hpp"
 #include "resources.hpp"
 #include "router.hpp"
-#include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -17,12 +17,8 @@ namespace {
 
 using nlohmann::json;
 
-json ref(const std::string& schema) {
-  return {{"$ref", "#/components/schemas/" + schema}};
-}
-json number(const std::string& description) {
-  return {{"type", "number"}, {"description", description}};
-}
+json ref(const std::string& schema) { return {{"$ref", "#/components/schemas/" + schema}}; }
+json number(const std::string& description) { return {{"type", "number"}, {"description", description}}; }
 json ranged(const Range& r, const std::string& description) {
   return {{"type", "number"}, {"minimum", r.min}, {"maximum", r.max}, {"description", description}};
 }
@@ -36,9 +32,7 @@ json strict(json properties, json required = json::array()) {
   o["additionalProperties"] = false;
   return o;
 }
-json array_of(json items) {
-  return {{"type", "array"}, {"items", std::move(items)}};
-}
+json array_of(json items) { return {{"type", "array"}, {"items", std::move(items)}}; }
 json vec3(const std::string& description) {
   json v = array_of(json{{"type", "number"}});
   v["minItems"] = 3;
@@ -129,8 +123,8 @@ json figures_schema() {
                         {"points", {{"type", "boolean"}, {"description", "mark the grid points"}}},
                         {"x", numbers},
                         {"y", numbers}});
-  json marker = object(
-      {{"axis", {{"type", "string"}, {"enum", {"x", "y2"}}}}, {"value", {{"type", "number"}}}, {"label", text}});
+  json marker =
+      object({{"axis", {{"type", "string"}, {"enum", {"x", "y2"}}}}, {"value", {{"type", "number"}}}, {"label", text}});
   json panel = object({{"title", text},
                        {"x_label", text},
                        {"y_label", text},
@@ -237,7 +231,6 @@ json operation(const Route& route) {
   return op;
 }
 
-
 }  // namespace
 
 json openapi_document(const std::vector<Route>& routes) {
@@ -263,8 +256,6 @@ json openapi_document(const std::vector<Route>& routes) {
           {"components", {{"schemas", schemas}}}};
 }
 
-void get_openapi(ApiContext& context, Call& call) {
-  call.respond(raw_json(context.openapi_body));
-}
+void get_openapi(ApiContext& context, Call& call) { call.respond(raw_json(context.openapi_body)); }
 
 }  // namespace bopbop::api

@@ -1,7 +1,7 @@
 #include "preset_store.hpp"
 
-#include "http/message.hpp"
 #include "engine/solution_io.hpp"
+#include "http/message.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -111,13 +111,11 @@ void PresetStore::check_name(const std::string& name) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
   if (!ok)
-    throw http::ApiError(400, "invalid_parameter", "a preset name must be 1 to 64 of A-Z a-z 0-9 _ -, got '" + name + "'",
-                   "name");
+    throw http::ApiError(400, "invalid_parameter",
+                         "a preset name must be 1 to 64 of A-Z a-z 0-9 _ -, got '" + name + "'", "name");
 }
 
-fs::path PresetStore::file_of(const std::string& name) const {
-  return folder_ / (name + kExtension);
-}
+fs::path PresetStore::file_of(const std::string& name) const { return folder_ / (name + kExtension); }
 
 std::optional<GaitParameters> PresetStore::read(const fs::path& file) const {
   std::ifstream in(file);

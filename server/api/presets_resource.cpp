@@ -11,7 +11,8 @@ using nlohmann::json;
 
 void list_presets(ApiContext& context, Call& call) {
   json presets = json::array();
-  for (const auto& [name, gait] : context.presets.list()) presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
+  for (const auto& [name, gait] : context.presets.list())
+    presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
   call.respond(http::json_response(200, {{"presets", presets}}));
 }
 

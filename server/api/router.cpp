@@ -113,10 +113,10 @@ void Router::handle(const ApiRequest& request, const Responder& respond) const {
     }
     return;
   }
-  if (allowed.empty())
-    return respond(http::error_response(ApiError(404, "not_found", "no endpoint " + request.path)));
+  if (allowed.empty()) return respond(http::error_response(ApiError(404, "not_found", "no endpoint " + request.path)));
   ApiResponse response = http::error_response(
-      ApiError(405, "method_not_allowed", request.method + " is not allowed on " + request.path + " (allowed: " + allowed + ")"));
+      ApiError(405, "method_not_allowed",
+               request.method + " is not allowed on " + request.path + " (allowed: " + allowed + ")"));
   response.headers.emplace_back("Allow", allowed);
   respond(std::move(response));
 }

@@ -37,7 +37,8 @@ ApiResponse raw_json(std::string body) {
 
 void get_health(ApiContext& context, Call& call) {
   call.respond(http::json_response(
-      200, {{"status", "ok"}, {"version", BOPBOP_VERSION}, {"session", context.session_id}, {"uptime", context.uptime()}}));
+      200,
+      {{"status", "ok"}, {"version", BOPBOP_VERSION}, {"session", context.session_id}, {"uptime", context.uptime()}}));
 }
 
 void get_stats(ApiContext& context, Call& call) {

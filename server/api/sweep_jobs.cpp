@@ -1,7 +1,7 @@
 #include "sweep_jobs.hpp"
 
-#include "http/message.hpp"
 #include "engine/solution_io.hpp"
+#include "http/message.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -41,9 +41,7 @@ const char* state_name(int state) {
 }
 
 // A point that a cancel stopped before it was solved.
-bool skipped(const study::SweepResult& r) {
-  return !r.solution && r.error_code.empty();
-}
+bool skipped(const study::SweepResult& r) { return !r.solution && r.error_code.empty(); }
 
 std::string csv_quoted(const std::string& text) {
   std::string out = "\"";
@@ -61,18 +59,14 @@ nlohmann::json result_json(const study::SweepResult& r) {
 }
 
 // A worker per core less one, so that the live walk keeps a core to itself.
-int sweep_threads() {
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() - 1));
-}
+int sweep_threads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency() - 1)); }
 
 }  // namespace
 
 SweepJobs::SweepJobs(const Robot& robot, const ApiLimits& limits, std::function<void(std::string)> announce)
     : robot_(robot), limits_(limits), announce_(std::move(announce)) {}
 
-SweepJobs::~SweepJobs() {
-  stop_all();
-}
+SweepJobs::~SweepJobs() { stop_all(); }
 
 std::string SweepJobs::start(const std::string& parameter, const std::vector<GaitParameters>& grid) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -33,10 +33,10 @@ class SweepJobs {
   std::optional<nlohmann::json> describe(const std::string& id) const;
   /// The finished results as CSV (api.md "A sweep"); nullopt for an unknown or unfinished job.
   std::optional<std::string> results_csv(const std::string& id) const;
-  nlohmann::json list() const;          ///< {"sweeps": [progress, ...]}, oldest first
-  bool cancel(const std::string& id);    ///< stops the job between points; false for an unknown id
-  int running() const;                   ///< jobs solving now
-  void stop_all();                       ///< cancels every job and waits for them
+  nlohmann::json list() const;         ///< {"sweeps": [progress, ...]}, oldest first
+  bool cancel(const std::string& id);  ///< stops the job between points; false for an unknown id
+  int running() const;                 ///< jobs solving now
+  void stop_all();                     ///< cancels every job and waits for them
 
  private:
   struct Job;

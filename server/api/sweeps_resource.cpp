@@ -19,8 +19,7 @@ void post_sweep(ApiContext& context, Call& call) {
     throw invalid("parameter", "parameter must be \"step_period\" or \"step_length\"");
   const Range range = parameter == "step_period" ? GaitParameters::kPeriod : GaitParameters::kLength;
   const char* unit = parameter == "step_period" ? "s" : "m";
-  const double from = number_in(body.at("from"), "from", range, unit),
-               to = number_in(body.at("to"), "to", range, unit);
+  const double from = number_in(body.at("from"), "from", range, unit), to = number_in(body.at("to"), "to", range, unit);
   const double step = number_in(body.at("step"), "step", {1e-6, range.max - range.min}, unit);
   const std::vector<double> values = study::range_values("step", from, to, step, context.limits.sweep_points);
   const json gait = body.value("gait", json::object());
@@ -36,9 +35,7 @@ void post_sweep(ApiContext& context, Call& call) {
   call.respond(std::move(response));
 }
 
-void list_sweeps(ApiContext& context, Call& call) {
-  call.respond(http::json_response(200, context.sweeps.list()));
-}
+void list_sweeps(ApiContext& context, Call& call) { call.respond(http::json_response(200, context.sweeps.list())); }
 
 void get_sweep(ApiContext& context, Call& call) {
   const std::string& id = call.params.at(0);

@@ -64,10 +64,9 @@ template <class Work>
 void Workers::solve(const http::ApiRequest& request, http::Responder respond, Work work) {
   if (++waiting_ > max_waiting_) {
     --waiting_;
-    throw http::ApiError::busy(429, "too_many_solves",
-                               "at most " + std::to_string(max_waiting_) +
-                                   " solves run or wait at once; try again in a second",
-                               1);
+    throw http::ApiError::busy(
+        429, "too_many_solves",
+        "at most " + std::to_string(max_waiting_) + " solves run or wait at once; try again in a second", 1);
   }
   run(request, std::move(respond), [this, work = std::move(work)]() mutable {
     struct Done {  // counts the solve out however the work ends

@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <optional>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace bopbop::cli {
@@ -24,7 +24,8 @@ Arguments::Arguments(const Subcommand& command, const std::vector<std::string>& 
       help_ = true;
       continue;
     }
-    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "' (see bopbop " + command.name + " --help)");
+    if (a.rfind("--", 0) != 0)
+      throw UsageError("unexpected argument '" + a + "' (see bopbop " + command.name + " --help)");
     std::string name = a.substr(2), value;
     const auto eq = name.find('=');
     if (eq != std::string::npos) {
@@ -72,7 +73,8 @@ void ProgressBar::operator()(int done, int total) {
   if (!enabled_ || total <= 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
   const int width = 40, filled = width * done / total;
-  std::fprintf(stderr, "\r%s[%s%s] %d/%d gaits", label_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
+  std::fprintf(stderr, "\r%s[%s%s] %d/%d gaits", label_.c_str(),
+               std::string(static_cast<std::size_t>(filled), '#').c_str(),
                std::string(static_cast<std::size_t>(width - filled), '.').c_str(), done, total);
   if (done == total) std::fprintf(stderr, "\n");
 }

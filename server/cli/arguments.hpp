@@ -18,8 +18,8 @@ class UsageError : public std::runtime_error {
 };
 
 struct Flag {
-  std::string name;         // without the leading --
-  std::string value;        // what it takes, with its unit ("S (seconds)"); empty for a switch
+  std::string name;   // without the leading --
+  std::string value;  // what it takes, with its unit ("S (seconds)"); empty for a switch
   std::string help;
   std::string default_value;  // shown in --help; empty: none
 };
@@ -34,7 +34,7 @@ class Arguments {
   Arguments(const Subcommand& command, const std::vector<std::string>& args);  // throws UsageError
   bool help() const { return help_; }
   bool has(const std::string& name) const { return values_.count(name) > 0; }
-  std::string text(const std::string& name) const;                 // the value, or the default
+  std::string text(const std::string& name) const;  // the value, or the default
   /// The value as a number inside `range`: UsageError "--name must be a number between ..." otherwise.
   double number(const std::string& name, const Range& range, const std::string& unit) const;
   int integer(const std::string& name, int min, int max) const;

@@ -86,7 +86,8 @@ struct Server {
         presets(options.data, api_limits.presets),
         web(options.web),
         connections(options.max_connections),
-        workers(robot, api_limits.solves_waiting, [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
+        workers(robot, api_limits.solves_waiting,
+                [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
         figures([this] { return paper_figures_body(robot); },
                 [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
         context{robot,
@@ -191,8 +192,7 @@ void serve_until_stopped(Server& server, const ServeOptions& options, const Argu
   std::cout << "BopBop is serving " << url_of(listener->local_endpoint()) << " (open it in a browser; Ctrl-C stops)"
             << std::endl;
   std::vector<std::thread> io_threads;
-  for (int i = 1; i < options.threads; ++i)
-    io_threads.emplace_back([&server] { run_io(server.ioc); });
+  for (int i = 1; i < options.threads; ++i) io_threads.emplace_back([&server] { run_io(server.ioc); });
   run_io(server.ioc);
   for (std::thread& t : io_threads) t.join();
 }

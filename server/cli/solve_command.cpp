@@ -19,8 +19,8 @@ void print_summary(const Solution& sol, std::ostream& out) {
   out << "BopBop periodic gait: step period " << sol.gait.step_period << " s, step length " << sol.gait.step_length
       << " m (support foot " << side_name(sol.support) << ")\n";
   out << std::setprecision(2) << std::scientific;
-  out << "  converged          " << (s.converged ? "yes" : "no") << " in " << s.iterations << " Newton iterations, residual "
-      << s.residual << " (tolerance 1e-9)\n";
+  out << "  converged          " << (s.converged ? "yes" : "no") << " in " << s.iterations
+      << " Newton iterations, residual " << s.residual << " (tolerance 1e-9)\n";
   out << std::fixed << std::setprecision(3);
   out << "  mean power         " << s.mean_power << " W required (sum |P_i qd_i|), peak " << s.peak_power << " W\n";
   out << "  positive-work power " << s.mean_positive_power << " W, signed " << s.mean_signed_power << " W\n";
@@ -55,9 +55,12 @@ int run_solve(const Arguments& args) {
     std::cerr << "bopbop solve: infeasible gait: " << e.what() << "\n";
     return kExitInfeasible;
   }
-  if (format == "json") output.stream() << solution_to_json(sol, robot.model).dump() << "\n";
-  else if (format == "csv") write_solution_csv(sol, robot.model, output.stream());
-  else print_summary(sol, output.stream());
+  if (format == "json")
+    output.stream() << solution_to_json(sol, robot.model).dump() << "\n";
+  else if (format == "csv")
+    write_solution_csv(sol, robot.model, output.stream());
+  else
+    print_summary(sol, output.stream());
   return kExitOk;
 }
 

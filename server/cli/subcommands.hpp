@@ -14,9 +14,9 @@
 namespace bopbop::cli {
 
 /// Exit statuses (docs/api.md, "The command line").
-constexpr int kExitOk = 0;          // done
-constexpr int kExitFailure = 1;     // the tools or the disk failed (`bopbop figures`: gnuplot missing, a file unwritable)
-constexpr int kExitUsage = 2;       // bad arguments: a one-line reason naming the flag or field and its range
+constexpr int kExitOk = 0;       // done
+constexpr int kExitFailure = 1;  // the tools or the disk failed (`bopbop figures`: gnuplot missing, a file unwritable)
+constexpr int kExitUsage = 2;    // bad arguments: a one-line reason naming the flag or field and its range
 constexpr int kExitInfeasible = 3;  // the gait has no periodic solution, or its trunk leaves its joint limits
 constexpr int kExitTipped = 4;      // `bopbop walk`: the robot tipped over
 

@@ -32,8 +32,10 @@ void write_json(const std::vector<study::SweepResult>& results, std::ostream& ou
   nlohmann::json list = nlohmann::json::array();
   for (const study::SweepResult& res : results) {
     nlohmann::json item = {{"gait", gait_to_json(res.gait)}};
-    if (res.solution) item["summary"] = summary_to_json(res.solution->summary);
-    else item["error"] = {{"code", res.error_code}, {"message", res.error_message}};
+    if (res.solution)
+      item["summary"] = summary_to_json(res.solution->summary);
+    else
+      item["error"] = {{"code", res.error_code}, {"message", res.error_message}};
     list.push_back(item);
   }
   out << nlohmann::json{{"results", list}}.dump() << "\n";
@@ -80,8 +82,10 @@ int run_sweep(const Arguments& args) {
   Output output(args);
   const std::vector<study::SweepResult> results =
       study::run_sweep(robot, study::sweep_grid(base, parameter, values), options);
-  if (format == "json") write_json(results, output.stream());
-  else write_csv(results, output.stream());
+  if (format == "json")
+    write_json(results, output.stream());
+  else
+    write_csv(results, output.stream());
   return kExitOk;
 }
 

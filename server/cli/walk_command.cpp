@@ -42,8 +42,8 @@ class CsvFrames {
   CsvFrames(const Model& model, const WalkOptions& o, std::ostream& out) : out_(out) {
     out_ << std::setprecision(10);
     out_ << "# bopbop walk: step_period " << o.gait.step_period << " s, step_length " << o.gait.step_length << " m, "
-         << o.steps << " steps; rates: display " << o.rates.display << " Hz, motion " << o.rates.motion
-         << " Hz, world " << o.rates.world << " Hz\n"
+         << o.steps << " steps; rates: display " << o.rates.display << " Hz, motion " << o.rates.motion << " Hz, world "
+         << o.rates.world << " Hz\n"
          << "# world frame: x forward, y left, z up; m, rad, W; link orientations are unit quaternions w x y z;"
             " time is the simulated state's\n";
     out_ << "index,time,step,support,tipping,power,zmp_x,zmp_y,zmp_z,com_x,com_y,com_z,pen_x,pen_y,pen_z";
@@ -129,20 +129,21 @@ int run_walk(const Arguments& args) {
 }  // namespace
 
 SubcommandEntry walk_subcommand() {
-  return {{"walk",
-           "Walk the gait live (the online dynamics under the Director) and write every frame; exit 4 if it tips.",
-           {{"steps", "N", "steps to walk (1 to 100000)", "4"},
-            {"format", "csv|json", "csv: one row per frame; json: JSON Lines, the WebSocket's hello then state frames",
-             "csv"},
-            {"period", "S", kPeriodHelp, "0.75"},
-            {"length", "M", kLengthHelp, "0.204"},
-            kZmpFlag,
-            {"rate-display", "HZ", ranged("frames per simulated second", DirectorRates::kDisplay), "60"},
-            {"rate-motion", "HZ", ranged("forward-dynamics steps per simulated second", DirectorRates::kMotion), "1000"},
-            {"rate-world", "HZ", ranged("BopBop World's cycles per simulated second", DirectorRates::kWorld), "100"},
-            kOutFlag,
-            kModelsFlag}},
-          run_walk};
+  return {
+      {"walk",
+       "Walk the gait live (the online dynamics under the Director) and write every frame; exit 4 if it tips.",
+       {{"steps", "N", "steps to walk (1 to 100000)", "4"},
+        {"format", "csv|json", "csv: one row per frame; json: JSON Lines, the WebSocket's hello then state frames",
+         "csv"},
+        {"period", "S", kPeriodHelp, "0.75"},
+        {"length", "M", kLengthHelp, "0.204"},
+        kZmpFlag,
+        {"rate-display", "HZ", ranged("frames per simulated second", DirectorRates::kDisplay), "60"},
+        {"rate-motion", "HZ", ranged("forward-dynamics steps per simulated second", DirectorRates::kMotion), "1000"},
+        {"rate-world", "HZ", ranged("BopBop World's cycles per simulated second", DirectorRates::kWorld), "100"},
+        kOutFlag,
+        kModelsFlag}},
+      run_walk};
 }
 
 }  // namespace bopbop::cli

@@ -15,9 +15,7 @@ std::string trimmed(const std::string& text) {
   return text.substr(first, text.find_last_not_of(" \t") - first + 1);
 }
 
-bool visible_ascii(char c) {
-  return c > ' ' && c < 0x7f;
-}
+bool visible_ascii(char c) { return c > ' ' && c < 0x7f; }
 
 // Equal length and equal bytes, looking at every byte whatever the first difference.
 bool same_secret(const std::string& a, const std::string& b) {
@@ -90,8 +88,8 @@ bool origin_allowed(const AccessPolicy& policy, const std::string& origin, const
 }
 
 ApiResponse unauthorized_response(const std::string& method) {
-  ApiResponse response = error_response(ApiError(
-      401, "unauthorized", method + " needs the server's access token: send Authorization: Bearer <token>"));
+  ApiResponse response = error_response(
+      ApiError(401, "unauthorized", method + " needs the server's access token: send Authorization: Bearer <token>"));
   response.headers.emplace_back("WWW-Authenticate", "Bearer realm=\"bopbop\"");
   return response;
 }
@@ -114,7 +112,8 @@ void add_cors_headers(ApiResponse& response, const std::string& origin) {
 std::string content_security_policy(const ApiResponse& response) {
   if (response.content_type.rfind("text/html", 0) == 0) {
     const std::string page = meta_policy(response.body);
-    return (page.empty() ? "default-src 'self'; object-src 'none'; base-uri 'none'" : page) + "; frame-ancestors 'none'";
+    return (page.empty() ? "default-src 'self'; object-src 'none'; base-uri 'none'" : page) +
+           "; frame-ancestors 'none'";
   }
   return "default-src 'none'; frame-ancestors 'none'";
 }

@@ -14,8 +14,8 @@
 namespace bopbop::http {
 
 struct AccessPolicy {
-  std::string token;                     // empty: no token needed
-  std::vector<std::string> origins;      // allowed besides the same origin ("https://lab.example:8443")
+  std::string token;                 // empty: no token needed
+  std::vector<std::string> origins;  // allowed besides the same origin ("https://lab.example:8443")
 };
 
 /// The token's accepted form (checked at start): 8 to 256 visible ASCII characters, no spaces.

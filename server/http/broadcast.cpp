@@ -16,9 +16,7 @@ void Broadcast::leave(MessageSink* key) {
   clients_ = sinks_.size();
 }
 
-std::size_t Broadcast::clients() const {
-  return clients_.load();
-}
+std::size_t Broadcast::clients() const { return clients_.load(); }
 
 std::vector<std::weak_ptr<MessageSink>> Broadcast::snapshot() const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -63,7 +63,7 @@ void HttpSession::do_read() {
   parser_->body_limit(shared_.limits.body);
   stream_.expires_after(shared_.limits.idle);
   beast_http::async_read_header(stream_, buffer_, *parser_,
-                          beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
+                                beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
 }
 
 // The header is in: a client waiting on "Expect: 100-continue" (curl with a body past 1 KiB) is
@@ -90,7 +90,8 @@ void HttpSession::on_header(beast::error_code ec, std::size_t) {
 }
 
 void HttpSession::do_read_body() {
-  beast_http::async_read(stream_, buffer_, *parser_, beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+  beast_http::async_read(stream_, buffer_, *parser_,
+                         beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
 }
 
 void HttpSession::on_read(beast::error_code ec, std::size_t) {
@@ -166,7 +167,7 @@ void HttpSession::answer(ApiResponse api) {
   if (method_ == "HEAD") response.content_length(length);  // the GET's length, without its body
   stream_.expires_after(shared_.limits.idle);
   beast_http::async_write(stream_, response,
-                    beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), response.need_eof()));
+                          beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), response.need_eof()));
 }
 
 void HttpSession::on_write(bool close, beast::error_code ec, std::size_t bytes) {

@@ -17,9 +17,7 @@ Listener::Listener(net::io_context& ioc, const tcp::endpoint& endpoint, SessionS
   acceptor_.listen(net::socket_base::max_listen_connections);
 }
 
-void Listener::run() {
-  do_accept();
-}
+void Listener::run() { do_accept(); }
 
 void Listener::stop() {
   net::post(acceptor_.get_executor(), [self = shared_from_this()] {

@@ -58,10 +58,10 @@ ApiResponse error_response(const ApiError& error) {
 ApiResponse internal_error_response(const RequestLine& request, const std::string& what) {
   const std::string id = std::to_string(request.id);
   // One write of the whole line, so that lines from several threads do not interleave.
-  std::cerr << ("bopbop serve: 500 on request " + id + " (" + request.method + " " + request.path +
-                "): " + what + "\n");
-  ApiResponse response = error_response(ApiError(
-      500, "internal_error", "the server failed on this request; its log has the reason under request " + id));
+  std::cerr << ("bopbop serve: 500 on request " + id + " (" + request.method + " " + request.path + "): " + what +
+                "\n");
+  ApiResponse response = error_response(
+      ApiError(500, "internal_error", "the server failed on this request; its log has the reason under request " + id));
   response.headers.emplace_back("X-Request-Id", id);
   return response;
 }

@@ -19,16 +19,16 @@ struct RequestLine {
 };
 
 struct ApiRequest {
-  std::string method;        // "GET", "PUT", ...
-  std::string path;          // the target before '?', still percent-encoded
-  std::string query;         // after '?', without it
-  std::string content_type;  // the Content-Type header, as sent
-  std::string accept;        // the Accept header, as sent
-  std::string if_none_match; // the If-None-Match header, as sent (ETags of a cached body)
-  std::string authorization; // the Authorization header, as sent
-  std::string origin;        // the Origin header (browsers send it on cross-origin and changing requests)
+  std::string method;         // "GET", "PUT", ...
+  std::string path;           // the target before '?', still percent-encoded
+  std::string query;          // after '?', without it
+  std::string content_type;   // the Content-Type header, as sent
+  std::string accept;         // the Accept header, as sent
+  std::string if_none_match;  // the If-None-Match header, as sent (ETags of a cached body)
+  std::string authorization;  // the Authorization header, as sent
+  std::string origin;         // the Origin header (browsers send it on cross-origin and changing requests)
   std::string body;
-  unsigned long id = 0;      // the server's number for the request (Site::next_request_id)
+  unsigned long id = 0;  // the server's number for the request (Site::next_request_id)
   RequestLine line() const { return {id, method, path}; }
 };
 

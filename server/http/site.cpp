@@ -4,7 +4,8 @@
 
 namespace bopbop::http {
 
-Site::Site(const AccessPolicy& access, const StaticFiles& web, RequestHandler api, std::vector<std::string> stream_paths)
+Site::Site(const AccessPolicy& access, const StaticFiles& web, RequestHandler api,
+           std::vector<std::string> stream_paths)
     : access_(access), web_(web), api_(std::move(api)), stream_paths_(std::move(stream_paths)) {}
 
 void Site::handle(const ApiRequest& request, Responder respond) const {

@@ -20,12 +20,8 @@ int hex_digit(char c) {
   return -1;
 }
 
-ApiError bad_path(const std::string& why) {
-  return ApiError(400, "bad_path", why);
-}
-ApiError not_found(const std::string& path) {
-  return ApiError(404, "not_found", "no file " + path);
-}
+ApiError bad_path(const std::string& why) { return ApiError(400, "bad_path", why); }
+ApiError not_found(const std::string& path) { return ApiError(404, "not_found", "no file " + path); }
 
 std::string percent_decode(const std::string& path) {
   std::string out;

@@ -29,9 +29,7 @@ WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Broadcast& bro
       hello_(std::move(hello)),
       slot_(std::move(slot)) {}
 
-WebSocketSession::~WebSocketSession() {
-  leave();
-}
+WebSocketSession::~WebSocketSession() { leave(); }
 
 void WebSocketSession::run(beast::http::request<beast::http::string_body> upgrade) {
   beast::error_code ignored;

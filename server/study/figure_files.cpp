@@ -81,10 +81,12 @@ constexpr double kDegrees = 180.0 / M_PI;
 Table pen_table(const std::vector<PenPath>& paths) {
   Table t{{{"step_period", "s", "step period T"},
            {"step_length", "m", "step length L"},
-           {"phase", "1", "step (0 or 1) plus t/T: the second step is the first mirrored onto the left foot, advanced by L"},
+           {"phase", "1",
+            "step (0 or 1) plus t/T: the second step is the first mirrored onto the left foot, advanced by L"},
            {"x", "m", "pen forward, from the first support foot's sole centre"},
            {"y", "m", "pen lateral, from the walking line midway between the feet, + to the robot's left"},
-           {"x_from_advance", "m", "x less the uniform progression L * phase, about its mean: the trunk's fore-aft motion"}},
+           {"x_from_advance", "m",
+            "x less the uniform progression L * phase, about its mean: the trunk's fore-aft motion"}},
           {}};
   for (const PenPath& path : paths)
     for (const PenPoint& p : path.points)
@@ -128,7 +130,8 @@ std::vector<Series> pen_series(const std::vector<PenPath>& paths, bool by_period
   std::vector<Series> list;
   for (const PenPath& path : paths) {
     Series s;
-    s.label = by_period ? "T = " + decimals(path.gait.step_period, 2) + " s" : "L = " + decimals(path.gait.step_length, 3) + " m";
+    s.label = by_period ? "T = " + decimals(path.gait.step_period, 2) + " s"
+                        : "L = " + decimals(path.gait.step_length, 3) + " m";
     s.x = x;
     s.y = y;
     s.filter = by_period ? "step_period" : "step_length";
@@ -147,8 +150,13 @@ Figure figure_4(const FigureStudy& study) {
   f.title = "Pires & Lima, Figure 4, by BopBop: top of the trunk for different step periods, L = 0.204 m";
   f.caption = "Position of the top of the trunk for different step periods, given a step length of 0.204 m.";
   f.table = pen_table(study.by_period.paths);
-  f.panels = {{"pen path on the horizontal plane, two steps (right foot, then left)", kPlaneX, kPlaneY, "",
-               pen_series(study.by_period.paths, true, "x", "y"), {}, NAN}};
+  f.panels = {{"pen path on the horizontal plane, two steps (right foot, then left)",
+               kPlaneX,
+               kPlaneY,
+               "",
+               pen_series(study.by_period.paths, true, "x", "y"),
+               {},
+               NAN}};
   return f;
 }
 
@@ -161,8 +169,8 @@ Figure figure_5(const FigureStudy& study) {
   Panel p{"", "step period T (s)", "mean required power (W)", "energy per metre (J/m)", {}, {}, NAN};
   p.series = {{"mean required power (W, left axis)", "step_period", "mean_power", "", 0, 1, false, false, true},
               {"energy per metre (J/m, right axis)", "step_period", "energy_per_metre", "", 0, 1, true, false, true},
-              {"of which the waist joints, balance (J/m, right axis)", "step_period", "waist_energy_per_metre", "", 0, 1,
-               true, true, true}};
+              {"of which the waist joints, balance (J/m, right axis)", "step_period", "waist_energy_per_metre", "", 0,
+               1, true, true, true}};
   p.markers = {{Marker::x, GaitParameters{}.step_period, "reference gait, T = 0.75 s"}};
   f.panels = {p};
   return f;
@@ -175,11 +183,20 @@ Figure figure_6(const FigureStudy& study) {
   f.caption = "Position of the top of the trunk for different step lengths, given a step period of 0.75 s.";
   f.table = pen_table(study.by_length.paths);
   f.height = 900;
-  f.panels = {{"pen path on the horizontal plane, two steps (right foot, then left)", kPlaneX, kPlaneY, "",
-               pen_series(study.by_length.paths, false, "x", "y"), {}, NAN},
+  f.panels = {{"pen path on the horizontal plane, two steps (right foot, then left)",
+               kPlaneX,
+               kPlaneY,
+               "",
+               pen_series(study.by_length.paths, false, "x", "y"),
+               {},
+               NAN},
               {"fore-aft trunk motion: pen x less the uniform progression L * phase, about its mean",
-               "phase over the two steps (step + t/T)", "x less L * phase, less its mean (m)", "",
-               pen_series(study.by_length.paths, false, "phase", "x_from_advance"), {}, NAN}};
+               "phase over the two steps (step + t/T)",
+               "x less L * phase, less its mean (m)",
+               "",
+               pen_series(study.by_length.paths, false, "phase", "x_from_advance"),
+               {},
+               NAN}};
   return f;
 }
 
@@ -245,7 +262,8 @@ void write_claims_csv(const std::vector<Claim>& claims, const std::string& dir) 
   out << "# The claims of the paper's section 4 and what BopBop gives; written by bopbop figures\n";
   out << "figure,verdict,paper,bopbop\n";
   for (const Claim& c : claims)
-    out << c.figure << "," << verdict_name(c.verdict) << "," << csv_quoted(c.paper) << "," << csv_quoted(c.bopbop) << "\n";
+    out << c.figure << "," << verdict_name(c.verdict) << "," << csv_quoted(c.paper) << "," << csv_quoted(c.bopbop)
+        << "\n";
 }
 
 void write_zmp_csv(const ZmpSchedule& schedule, const std::string& dir) {
@@ -253,7 +271,8 @@ void write_zmp_csv(const ZmpSchedule& schedule, const std::string& dir) {
   out << "# The paper's ZMP table (section 4), used by every gait of the figures: until phase `until`\n"
          "# the ZMP sits at (x, y) in the support-foot frame, y towards the swing foot; written by bopbop figures\n";
   out << "until,x,y\n";
-  for (const ZmpSegment& s : schedule) out << number_text(s.until) << "," << number_text(s.x) << "," << number_text(s.y) << "\n";
+  for (const ZmpSegment& s : schedule)
+    out << number_text(s.until) << "," << number_text(s.x) << "," << number_text(s.y) << "\n";
 }
 
 // ---- gnuplot ----
@@ -268,7 +287,9 @@ std::string gnuplot_quoted(const std::string& text) {
 }
 
 // `plot` terms read the columns by number: 1-based, as gnuplot counts.
-std::string column_of(const Table& t, const std::string& name) { return "column(" + std::to_string(t.index(name) + 1) + ")"; }
+std::string column_of(const Table& t, const std::string& name) {
+  return "column(" + std::to_string(t.index(name) + 1) + ")";
+}
 
 std::string plot_term(const Figure& f, const Series& s) {
   std::string y = column_of(f.table, s.y);
@@ -303,12 +324,15 @@ void panel_commands(const Figure& f, const Panel& p, std::ostream& out) {
     const Marker& m = p.markers[i];
     const std::string v = number_text(m.value);
     if (m.axis == Marker::x) {  // labels stacked at the top, clear of each other
-      out << "  set arrow from first " << v << ", graph 0 to first " << v << ", graph 1 nohead dt 3 lc rgb \"gray40\"\n";
+      out << "  set arrow from first " << v << ", graph 0 to first " << v
+          << ", graph 1 nohead dt 3 lc rgb \"gray40\"\n";
       out << "  set label " << gnuplot_quoted(m.label) << " at first " << v << ", graph "
           << number_text(0.96 - 0.06 * static_cast<double>(i))
-          << (m.value > x_middle(f, p) ? " right offset -0.5, 0" : " left offset 0.5, 0") << " boxed textcolor rgb \"gray30\"\n";
+          << (m.value > x_middle(f, p) ? " right offset -0.5, 0" : " left offset 0.5, 0")
+          << " boxed textcolor rgb \"gray30\"\n";
     } else {
-      out << "  set arrow from graph 0, second " << v << " to graph 1, second " << v << " nohead dt 3 lc rgb \"gray40\"\n";
+      out << "  set arrow from graph 0, second " << v << " to graph 1, second " << v
+          << " nohead dt 3 lc rgb \"gray40\"\n";
       out << "  set label " << gnuplot_quoted(m.label) << " at graph 0.02, second " << v
           << " offset 0, 0.7 boxed textcolor rgb \"gray30\"\n";
     }
@@ -345,27 +369,35 @@ nlohmann::json series_json(const Figure& f, const Series& s) {
     xs.push_back(row[x]);
     ys.push_back(row[y] * s.y_scale);
   }
-  return {{"label", s.label}, {"axis", s.y2 ? "y2" : "y"}, {"dashed", s.dashed}, {"points", s.points},
-          {"x", xs}, {"y", ys}};
+  return {{"label", s.label}, {"axis", s.y2 ? "y2" : "y"}, {"dashed", s.dashed}, {"points", s.points}, {"x", xs},
+          {"y", ys}};
 }
 
 nlohmann::json figure_json(const Figure& f) {
   nlohmann::json panels = nlohmann::json::array(), columns = nlohmann::json::array();
-  for (const Column& c : f.table.columns) columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
+  for (const Column& c : f.table.columns)
+    columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
   for (const Panel& p : f.panels) {
     nlohmann::json series = nlohmann::json::array(), markers = nlohmann::json::array();
     for (const Series& s : p.series) series.push_back(series_json(f, s));
     for (const Marker& m : p.markers)
       markers.push_back({{"axis", m.axis == Marker::x ? "x" : "y2"}, {"value", m.value}, {"label", m.label}});
-    nlohmann::json panel = {{"title", p.title}, {"x_label", p.x_label}, {"y_label", p.y_label},
-                            {"series", series}, {"markers", markers}};
+    nlohmann::json panel = {
+        {"title", p.title}, {"x_label", p.x_label}, {"y_label", p.y_label}, {"series", series}, {"markers", markers}};
     if (!p.y2_label.empty()) panel["y2_label"] = p.y2_label;
     if (!std::isnan(p.y2_max)) panel["y2_range"] = {0.0, p.y2_max};
     panels.push_back(panel);
   }
-  return {{"id", "figure_" + std::to_string(f.number)}, {"number", f.number}, {"title", f.title},
-          {"paper_caption", f.caption}, {"csv", f.name("csv")}, {"png", f.name("png")}, {"svg", f.name("svg")},
-          {"script", f.name("gp")}, {"columns", columns}, {"panels", panels}};
+  return {{"id", "figure_" + std::to_string(f.number)},
+          {"number", f.number},
+          {"title", f.title},
+          {"paper_caption", f.caption},
+          {"csv", f.name("csv")},
+          {"png", f.name("png")},
+          {"svg", f.name("svg")},
+          {"script", f.name("gp")},
+          {"columns", columns},
+          {"panels", panels}};
 }
 
 nlohmann::json document(const std::vector<Figure>& figures, const std::vector<Claim>& claims, const FigureStudy& study,
@@ -373,9 +405,11 @@ nlohmann::json document(const std::vector<Figure>& figures, const std::vector<Cl
   nlohmann::json list = nlohmann::json::array(), claim_list = nlohmann::json::array(), failed = nlohmann::json::array();
   for (const Figure& f : figures) list.push_back(figure_json(f));
   for (const Claim& c : claims)
-    claim_list.push_back({{"figure", c.figure}, {"verdict", verdict_name(c.verdict)}, {"paper", c.paper}, {"bopbop", c.bopbop}});
+    claim_list.push_back(
+        {{"figure", c.figure}, {"verdict", verdict_name(c.verdict)}, {"paper", c.paper}, {"bopbop", c.bopbop}});
   for (const SweepResult& r : study.infeasible)
-    failed.push_back({{"gait", gait_to_json(r.gait)}, {"error", {{"code", r.error_code}, {"message", r.error_message}}}});
+    failed.push_back(
+        {{"gait", gait_to_json(r.gait)}, {"error", {{"code", r.error_code}, {"message", r.error_message}}}});
   return {{"source", "G. Pires and P. Lima, 3D Graphical Simulation of Biped Dynamic Locomotion, section 4"},
           {"robot", model.description},
           {"reference_gait", gait_to_json(GaitParameters{})},
@@ -407,7 +441,8 @@ Running start_gnuplot(const std::string& dir, const std::string& script) {
   char* argv[] = {program.data(), e.data(), cd.data(), file.data(), nullptr};
   pid_t pid = 0;
   const int error = posix_spawnp(&pid, "gnuplot", nullptr, nullptr, argv, environ);
-  if (error == ENOENT) throw std::runtime_error("gnuplot is not installed (Debian: gnuplot-nox; scripts/setup installs it)");
+  if (error == ENOENT)
+    throw std::runtime_error("gnuplot is not installed (Debian: gnuplot-nox; scripts/setup installs it)");
   if (error != 0) throw std::runtime_error("cannot start gnuplot: " + std::string(std::strerror(error)));
   return {pid, script};
 }
@@ -444,7 +479,8 @@ FigureFiles write_figure_files(const FigureStudy& study, const std::vector<Claim
 }
 
 std::vector<std::string> draw_figures(const std::string& dir, const std::vector<std::string>& scripts, int jobs) {
-  const std::size_t limit = jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t limit =
+      jobs > 0 ? static_cast<std::size_t>(jobs) : std::max(1u, std::thread::hardware_concurrency());
   std::deque<Running> running;
   std::vector<std::string> images;
   try {

@@ -59,9 +59,12 @@ PenPath pen_path(const Solution& solution, double hip_width) {
 // The trunk's balance costs what the two waist joints spend: trapezoidal integral of their
 // |P_i q̇_i| over the step, per metre walked.
 double waist_energy_per_metre(const Samples& s, double step_length) {
-  const auto waist_power = [&s](std::size_t k) { return std::abs(s.power[k][waist_pitch]) + std::abs(s.power[k][waist_roll]); };
+  const auto waist_power = [&s](std::size_t k) {
+    return std::abs(s.power[k][waist_pitch]) + std::abs(s.power[k][waist_roll]);
+  };
   double energy = 0;
-  for (std::size_t k = 1; k < s.size(); ++k) energy += 0.5 * (s.t[k] - s.t[k - 1]) * (waist_power(k) + waist_power(k - 1));
+  for (std::size_t k = 1; k < s.size(); ++k)
+    energy += 0.5 * (s.t[k] - s.t[k - 1]) * (waist_power(k) + waist_power(k - 1));
   return energy / step_length;
 }
 
@@ -212,7 +215,8 @@ std::string describe_trend(const Curve& c, std::size_t reference, const Quantity
   if (monotone_verdict(c, run) == Verdict::holds) return text + moves + " at every step of the grid";
   text += std::string(moves) + " only from " + s.symbol + " = " + number(c.x[run.first], s.decimals) + " to " +
           number(c.x[run.last], s.decimals) + " " + s.unit;
-  const auto extreme = direction > 0 ? std::min_element(c.y.begin(), c.y.end()) : std::max_element(c.y.begin(), c.y.end());
+  const auto extreme =
+      direction > 0 ? std::min_element(c.y.begin(), c.y.end()) : std::max_element(c.y.begin(), c.y.end());
   const std::size_t e = static_cast<std::size_t>(extreme - c.y.begin());
   return text + " (" + (direction > 0 ? "lowest, " : "highest, ") + at(c, e, q, s, true) + ")";
 }
@@ -235,8 +239,8 @@ Claim turnover_claim(const Sweep& sweep) {
   const std::size_t peak = static_cast<std::size_t>(std::max_element(power.y.begin(), power.y.end()) - power.y.begin());
   const std::size_t paper = nearest(lean, kPaperTurnoverLength), last = power.y.size() - 1;
   const auto [lean_min, lean_max] = std::minmax_element(lean.y.begin(), lean.y.end());
-  const std::string trunk = "mean trunk inclination " + number(lean.y[paper] * deg, 1) + " deg at L = " +
-                            number(lean.x[paper], 3) + " m (" + number(*lean_min * deg, 1) + " to " +
+  const std::string trunk = "mean trunk inclination " + number(lean.y[paper] * deg, 1) +
+                            " deg at L = " + number(lean.x[paper], 3) + " m (" + number(*lean_min * deg, 1) + " to " +
                             number(*lean_max * deg, 1) + " deg over the sweep; mean sagittal pitch " +
                             number(pitch.y[paper] * deg, 1) + " deg)";
   Claim claim{7,
@@ -249,7 +253,8 @@ Claim turnover_claim(const Sweep& sweep) {
     return claim;
   }
   claim.bopbop = "power peaks at L = " + number(power.x[peak], 3) + " m (" + number(power.y[peak], 2) +
-                 " W) and falls past it; mean trunk inclination there " + number(lean.y[peak] * deg, 1) + " deg; " + trunk;
+                 " W) and falls past it; mean trunk inclination there " + number(lean.y[peak] * deg, 1) + " deg; " +
+                 trunk;
   const bool leans_like_paper = std::abs(lean.y[peak] - kPaperTurnoverInclination) < 10.0 / deg;
   if (peak > 0) claim.verdict = leans_like_paper ? Verdict::holds : Verdict::partly;  // at 0 it only falls
   return claim;
@@ -263,19 +268,21 @@ std::vector<Claim> read_claims(const FigureStudy& study) {
   const Quantity power{"mean required power", 1.0, "W", 2};
   const Quantity energy{"energy per metre", 1.0, "J/m", 2};
   return {
-      trend_claim(4, "The longer the step period, the further the trunk moves sideways (lateral balance)",
-                  study.by_period, kByPeriod, [](const StudyPoint& p) { return p.summary.pen_lateral_excursion; },
-                  lateral, +1),
-      trend_claim(5, "The slower the step, the less power it takes", study.by_period, kByPeriod,
-                  [](const StudyPoint& p) { return p.summary.mean_power; }, power, -1),
-      trend_claim(5, "... but the energy spent per metre increases: more energy goes to keeping balance",
-                  study.by_period, kByPeriod, [](const StudyPoint& p) { return p.summary.energy_per_metre; }, energy,
-                  +1),
-      trend_claim(6, "The longer the step, the more the trunk moves back and forth (sagittal balance)",
-                  study.by_length, kByLength, [](const StudyPoint& p) { return p.summary.pen_forward_excursion; },
-                  fore_aft, +1),
-      trend_claim(7, "The larger the step, the greater the required power", study.by_length, kByLength,
-                  [](const StudyPoint& p) { return p.summary.mean_power; }, power, +1),
+      trend_claim(
+          4, "The longer the step period, the further the trunk moves sideways (lateral balance)", study.by_period,
+          kByPeriod, [](const StudyPoint& p) { return p.summary.pen_lateral_excursion; }, lateral, +1),
+      trend_claim(
+          5, "The slower the step, the less power it takes", study.by_period, kByPeriod,
+          [](const StudyPoint& p) { return p.summary.mean_power; }, power, -1),
+      trend_claim(
+          5, "... but the energy spent per metre increases: more energy goes to keeping balance", study.by_period,
+          kByPeriod, [](const StudyPoint& p) { return p.summary.energy_per_metre; }, energy, +1),
+      trend_claim(
+          6, "The longer the step, the more the trunk moves back and forth (sagittal balance)", study.by_length,
+          kByLength, [](const StudyPoint& p) { return p.summary.pen_forward_excursion; }, fore_aft, +1),
+      trend_claim(
+          7, "The larger the step, the greater the required power", study.by_length, kByLength,
+          [](const StudyPoint& p) { return p.summary.mean_power; }, power, +1),
       turnover_claim(study.by_length),
   };
 }

@@ -15,11 +15,11 @@ namespace bopbop::study {
 /// What to sweep. The pen values are solved too (merged into the grids) so that every path drawn
 /// is also a point of the curves.
 struct FigureSettings {
-  std::vector<double> periods;      // s, at the reference step length (Figures 4 and 5)
-  std::vector<double> lengths;      // m, at the reference step period (Figures 6 and 7)
-  std::vector<double> pen_periods;  // s, the pen paths of Figure 4
-  std::vector<double> pen_lengths;  // m, the pen paths of Figure 6
-  int threads = 0;                  // 0: every core
+  std::vector<double> periods;                        // s, at the reference step length (Figures 4 and 5)
+  std::vector<double> lengths;                        // m, at the reference step period (Figures 6 and 7)
+  std::vector<double> pen_periods;                    // s, the pen paths of Figure 4
+  std::vector<double> pen_lengths;                    // m, the pen paths of Figure 6
+  int threads = 0;                                    // 0: every core
   std::function<void(int done, int total)> progress;  // from the sweep's workers, any thread
 };
 /// Periods 0.5 to 1.2 s by 0.025 s; lengths 0.05 to 0.34 m by 0.01 m, and 0.204 m.
@@ -51,8 +51,8 @@ struct Sweep {
 };
 
 struct FigureStudy {
-  Sweep by_period;  // L = 0.204 m: Figures 4 and 5
-  Sweep by_length;  // T = 0.75 s: Figures 6 and 7
+  Sweep by_period;                      // L = 0.204 m: Figures 4 and 5
+  Sweep by_length;                      // T = 0.75 s: Figures 6 and 7
   std::vector<SweepResult> infeasible;  // grid points without a periodic gait, with the reason
 };
 
@@ -60,7 +60,7 @@ FigureStudy compute_figure_study(const Robot& robot, const FigureSettings& setti
 
 /// Figure 7's turnover in the paper: power falls past this step length, where the mean trunk
 /// inclination is 45 degrees.
-constexpr double kPaperTurnoverLength = 0.270;  // m
+constexpr double kPaperTurnoverLength = 0.270;                     // m
 constexpr double kPaperTurnoverInclination = 45.0 * M_PI / 180.0;  // rad
 
 /// What one claim of section 4 comes to in BopBop.

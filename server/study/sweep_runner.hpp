@@ -21,8 +21,8 @@ struct SweepResult {
 };
 
 struct SweepOptions {
-  int threads = 0;                 // 0: every core
-  double rate = 250.0;             // Hz, samples of each solution
+  int threads = 0;      // 0: every core
+  double rate = 250.0;  // Hz, samples of each solution
   bool keep_samples = false;
   std::function<void(int done, int total)> progress;  // called from the workers, any thread
   const std::atomic<bool>* cancel = nullptr;          // stops between points when set
@@ -32,8 +32,7 @@ struct SweepOptions {
 std::vector<GaitParameters> sweep_grid(const GaitParameters& base, const std::string& parameter,
                                        const std::vector<double>& values);
 /// A:B:STEP inclusive of B (within a thousandth of STEP); throws ParameterError naming `field`.
-std::vector<double> range_values(const std::string& field, double from, double to, double step,
-                                 std::size_t max_points);
+std::vector<double> range_values(const std::string& field, double from, double to, double step, std::size_t max_points);
 
 std::vector<SweepResult> run_sweep(const Robot& robot, const std::vector<GaitParameters>& grid,
                                    const SweepOptions& options);

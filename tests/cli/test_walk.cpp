@@ -48,8 +48,10 @@ TEST(Walk, CsvHasOneRowPerFrameOfTheStepsWalked) {
   std::string header;
   for (const std::string& line : lines) {
     if (line.empty() || line[0] == '#') continue;
-    if (header.empty()) header = line;
-    else rows.push_back(line);
+    if (header.empty())
+      header = line;
+    else
+      rows.push_back(line);
   }
   const std::vector<std::string> columns = split(header, ',');
   // index to pen_z (15), q and power of the 8 joints (16), BopBop's 10 links' x y z qw qx qy qz (70).

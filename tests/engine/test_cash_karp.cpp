@@ -138,8 +138,7 @@ const auto ignore = [](double, const auto&...) {};
 double adaptive_error_exp_sin(double rel_tol) {
   V1 y(1.0);
   CashKarpStats stats;
-  EXPECT_EQ(integrate(exp_sin, 0.0, 10.0, y, 0.0, nullptr, 0, ignore, tolerance(rel_tol), stats),
-            CashKarpStatus::ok);
+  EXPECT_EQ(integrate(exp_sin, 0.0, 10.0, y, 0.0, nullptr, 0, ignore, tolerance(rel_tol), stats), CashKarpStatus::ok);
   EXPECT_EQ(stats.t, 10.0);
   return std::abs(y(0) - exact_exp_sin(10.0));
 }
@@ -147,8 +146,7 @@ double adaptive_error_exp_sin(double rel_tol) {
 double adaptive_error_oscillator(double rel_tol) {
   V1 q(1.0), qd(0.0);
   CashKarpStats stats;
-  EXPECT_EQ(integrate_second_order(oscillator, 0.0, 10.0, q, qd, 0.0, nullptr, 0, ignore,
-                                   tolerance(rel_tol), stats),
+  EXPECT_EQ(integrate_second_order(oscillator, 0.0, 10.0, q, qd, 0.0, nullptr, 0, ignore, tolerance(rel_tol), stats),
             CashKarpStatus::ok);
   return (V2(q(0), qd(0)) - exact_oscillator(10.0)).cwiseAbs().maxCoeff();
 }
@@ -158,10 +156,8 @@ TEST(CashKarpIntegrate, MeetsTheToleranceAndTighteningHelps) {
   const double exp_sin_tight = adaptive_error_exp_sin(1e-13);
   const double osc_loose = adaptive_error_oscillator(1e-10);
   const double osc_tight = adaptive_error_oscillator(1e-13);
-  std::printf("  exp(sin t) on [0, 10]: %.2e at rel_tol 1e-10, %.2e at 1e-13\n", exp_sin_loose,
-              exp_sin_tight);
-  std::printf("  oscillator on [0, 10]: %.2e at rel_tol 1e-10, %.2e at 1e-13\n", osc_loose,
-              osc_tight);
+  std::printf("  exp(sin t) on [0, 10]: %.2e at rel_tol 1e-10, %.2e at 1e-13\n", exp_sin_loose, exp_sin_tight);
+  std::printf("  oscillator on [0, 10]: %.2e at rel_tol 1e-10, %.2e at 1e-13\n", osc_loose, osc_tight);
   EXPECT_LT(exp_sin_loose, 1e-8);
   EXPECT_LT(osc_loose, 1e-8);
   EXPECT_LT(exp_sin_tight, exp_sin_loose / 10);
@@ -181,8 +177,7 @@ std::vector<Sample> sampled_exp_sin(double t0, double t1, double interval) {
   const auto record = [&](double t, const V1& y) { samples.push_back({t, y(0)}); };
   V1 y(exact_exp_sin(t0));
   CashKarpStats stats;
-  EXPECT_EQ(integrate(exp_sin, t0, t1, y, interval, nullptr, 0, record, CashKarpSettings{}, stats),
-            CashKarpStatus::ok);
+  EXPECT_EQ(integrate(exp_sin, t0, t1, y, interval, nullptr, 0, record, CashKarpSettings{}, stats), CashKarpStatus::ok);
   return samples;
 }
 
@@ -199,7 +194,7 @@ TEST(CashKarpSamples, LandExactlyOnTheGrid) {
 
 TEST(CashKarpSamples, AnIntervalThatDoesNotDivideTheSpanEndsAtT1) {
   const std::vector<Sample> samples = sampled_exp_sin(0.0, 1.005, kSampleInterval);  // half an interval over
-  ASSERT_EQ(samples.size(), 102u);  // k = 0..100, then t1
+  ASSERT_EQ(samples.size(), 102u);                                                   // k = 0..100, then t1
   for (size_t k = 0; k + 1 < samples.size(); ++k) {
     EXPECT_EQ(samples[k].t, 0.0 + static_cast<double>(k) * kSampleInterval) << k;
     EXPECT_NEAR(samples[k].y, exact_exp_sin(samples[k].t), 1e-8) << k;
@@ -233,9 +228,9 @@ TEST(CashKarpSamples, SecondOrderObserverGetsTheAccelerationAtTheSample) {
   };
   V1 q(1.0), qd(0.0);
   CashKarpStats stats;
-  ASSERT_EQ(integrate_second_order(accel, 0.0, 1.0, q, qd, kSampleInterval, nullptr, 0, record,
-                                   CashKarpSettings{}, stats),
-            CashKarpStatus::ok);
+  ASSERT_EQ(
+      integrate_second_order(accel, 0.0, 1.0, q, qd, kSampleInterval, nullptr, 0, record, CashKarpSettings{}, stats),
+      CashKarpStatus::ok);
   ASSERT_EQ(times.size(), 101u);  // k = 0..100, the last one t1
   for (size_t k = 0; k < times.size(); ++k)
     EXPECT_EQ(times[k], k == 100 ? 1.0 : static_cast<double>(k) * kSampleInterval);
@@ -262,8 +257,7 @@ void expect_exact_across_jump(bool jump_after_b, double sample_interval) {
   V1 y(0.0);
   CashKarpStats stats;
   const double breakpoints[] = {b};
-  ASSERT_EQ(integrate(system, 0.0, 1.0, y, sample_interval, breakpoints, 1, check,
-                      CashKarpSettings{}, stats),
+  ASSERT_EQ(integrate(system, 0.0, 1.0, y, sample_interval, breakpoints, 1, check, CashKarpSettings{}, stats),
             CashKarpStatus::ok);
   EXPECT_NEAR(y(0), exact(1.0), 1e-12);
   // A piecewise-constant f has no truncation error: a rejection means a stage saw the wrong piece.
@@ -295,8 +289,8 @@ int accepted_steps_with_a_stop_at(double stop, bool as_breakpoint) {
   V1 y(0.0);
   CashKarpStats stats;
   const double breakpoints[] = {stop};
-  EXPECT_EQ(integrate(system, 0.0, 0.1, y, as_breakpoint ? 0.0 : stop, breakpoints,
-                      as_breakpoint ? 1 : 0, ignore, settings, stats),
+  EXPECT_EQ(integrate(system, 0.0, 0.1, y, as_breakpoint ? 0.0 : stop, breakpoints, as_breakpoint ? 1 : 0, ignore,
+                      settings, stats),
             CashKarpStatus::ok);
   EXPECT_NEAR(y(0), 0.1, 1e-15);
   return stats.accepted;
@@ -344,10 +338,8 @@ TEST(CashKarpFailure, BlowUpStopsWithoutNaN) {
   };
   V1 y(1.0);
   CashKarpStats stats;
-  const CashKarpStatus status =
-      integrate(system, 0.0, 2.0, y, 0.0, nullptr, 0, ignore, CashKarpSettings{}, stats);
-  std::printf("  blow-up: status %d at t = %.15f, y = %.3e\n", static_cast<int>(status), stats.t,
-              y(0));
+  const CashKarpStatus status = integrate(system, 0.0, 2.0, y, 0.0, nullptr, 0, ignore, CashKarpSettings{}, stats);
+  std::printf("  blow-up: status %d at t = %.15f, y = %.3e\n", static_cast<int>(status), stats.t, y(0));
   EXPECT_TRUE(status == CashKarpStatus::step_too_small || status == CashKarpStatus::too_many_steps);
   // It follows the blow-up to where its own solution (accurate to ~1e-10) is singular.
   EXPECT_NEAR(stats.t, 1.0, 1e-6);
@@ -357,8 +349,7 @@ TEST(CashKarpFailure, BlowUpStopsWithoutNaN) {
   CashKarpSettings coarse;
   coarse.min_step = 1e-8;
   y = V1(1.0);
-  EXPECT_EQ(integrate(system, 0.0, 2.0, y, 0.0, nullptr, 0, ignore, coarse, stats),
-            CashKarpStatus::step_too_small);
+  EXPECT_EQ(integrate(system, 0.0, 2.0, y, 0.0, nullptr, 0, ignore, coarse, stats), CashKarpStatus::step_too_small);
   std::printf("  blow-up, min_step 1e-8: stops at 1 - t = %.2e\n", 1 - stats.t);
   EXPECT_LT(stats.t, 1 - 1e-8);
   EXPECT_NEAR(y(0) * (1 - stats.t), 1.0, 1e-3);  // its singularity is ~1e-10 late
@@ -374,8 +365,7 @@ TEST(CashKarpFailure, StiffProblemRunsOutOfSteps) {
   settings.max_steps = 20000;  // far fewer than the 3e6 steps of 3e-6 s that [0, 10] would take
   V1 y(1.0);
   CashKarpStats stats;
-  EXPECT_EQ(integrate(system, 0.0, 10.0, y, 0.0, nullptr, 0, ignore, settings, stats),
-            CashKarpStatus::too_many_steps);
+  EXPECT_EQ(integrate(system, 0.0, 10.0, y, 0.0, nullptr, 0, ignore, settings, stats), CashKarpStatus::too_many_steps);
   EXPECT_EQ(stats.accepted + stats.rejected, settings.max_steps);
   EXPECT_TRUE(std::isfinite(y(0)));
   EXPECT_NEAR(y(0), std::cos(stats.t), 1e-5);
@@ -413,8 +403,8 @@ TEST(CashKarpAllocation, IntegrateDoesNotAllocate) {
   const double breakpoints[] = {kJump};
   CashKarpStats stats;
   const long before = test::malloc_count();
-  const CashKarpStatus status = integrate_second_order(accel, 0.0, kStep, q, qd, kSampleInterval, breakpoints,
-                                                       1, observe, CashKarpSettings{}, stats);
+  const CashKarpStatus status = integrate_second_order(accel, 0.0, kStep, q, qd, kSampleInterval, breakpoints, 1,
+                                                       observe, CashKarpSettings{}, stats);
   const long allocations = test::malloc_count() - before;
   ASSERT_EQ(status, CashKarpStatus::ok);
   EXPECT_EQ(allocations, 0);

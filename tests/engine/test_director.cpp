@@ -1,8 +1,8 @@
 // The Director (engine/director.hpp): watches and rates, the mailbox and its urgent commands,
 // frames, determinism, pacing and the Producer's figures.
 #include "engine/director.hpp"
-#include "malloc_counter.hpp"
 #include "engine/motion_coordinator.hpp"
+#include "malloc_counter.hpp"
 #include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ using test_support::robot;
 
 // The Director's default rates (DirectorRates) drive every test below that does not set its own:
 // 60 Hz frames, 1 kHz motion cycles, 100 Hz world cycles; the reference gait steps every 0.75 s.
-constexpr int kTicksPerSecond = 60;  // display ticks per simulated second, at the default 60 Hz
+constexpr int kTicksPerSecond = 60;        // display ticks per simulated second, at the default 60 Hz
 constexpr double kFirstFrameTime = 0.017;  // s: ceil(1000 / 60) / 1000, motion cycles per display tick at 60 / 1000 Hz
 // m: no link may move more in one frame; walking, the fastest (the swing foot) moves about 17 mm
 // per frame, so a link jumping at a step boundary or a gait change would exceed it.
@@ -85,8 +85,8 @@ int link_index(const std::string& name) {
 // ------------------------------------------------------------------------ watches and rates
 
 TEST(Director, EachSimulatedSecondHoldsExactlyRateCyclesOfEveryModule) {
-  const std::vector<DirectorRates> sets = {{60, 1000, 100}, {50, 400, 30}, {30, 240, 90}, {24, 1000, 1000},
-                                           {60, 600, 60}, {144, 1000, 7}};
+  const std::vector<DirectorRates> sets = {{60, 1000, 100},  {50, 400, 30}, {30, 240, 90},
+                                           {24, 1000, 1000}, {60, 600, 60}, {144, 1000, 7}};
   for (const DirectorRates& r : sets) {
     Director d(robot(), reference_gait(), r);
     for (int second = 1; second <= 3; ++second) {
@@ -162,7 +162,7 @@ TEST(Director, FramesHoldEverythingAViewerDraws) {
     const LinkPose& pen = f.links[link_index("pen")];
     EXPECT_EQ(f.pen, pen.position);
     EXPECT_NEAR(f.zmp[2], 0.0, 1e-9);  // on the support sole, on the ground
-    EXPECT_GT(f.pen[2], f.com[2]);  // the pen is at the top of the trunk
+    EXPECT_GT(f.pen[2], f.com[2]);     // the pen is at the top of the trunk
     double sum = 0.0;
     for (int j = 0; j < kActuated; ++j) sum += std::abs(f.joint_power[j]);
     EXPECT_DOUBLE_EQ(f.power, sum);
@@ -170,7 +170,7 @@ TEST(Director, FramesHoldEverythingAViewerDraws) {
     largest_move = std::max(largest_move, moved(previous, f));
     previous = f;
   }
-  EXPECT_GE(previous.step, 4);  // 3.35 s are four boundaries of 0.75 s steps crossed
+  EXPECT_GE(previous.step, 4);                    // 3.35 s are four boundaries of 0.75 s steps crossed
   EXPECT_LT(largest_move, kLargestMovePerFrame);  // no jump at any of them
   // It walked forward: from x = -L / 2 = -0.10 m at L / T = 0.27 m/s for 3.35 s, to about 0.81 m.
   EXPECT_GT(previous.links[model.pelvis].position[0], 0.6);
@@ -211,8 +211,8 @@ TEST(Director, UrgentCommandsOvertakeNormalOnes) {
   d.post(make(Command::pause));  // posted last, executed first
   const Frame& f1 = d.tick();
   EXPECT_TRUE(f1.paused);
-  EXPECT_EQ(f1.time, 0.0);        // paused before the first motion cycle
-  EXPECT_EQ(f1.speed, 2.0);       // and one normal command per tick
+  EXPECT_EQ(f1.time, 0.0);   // paused before the first motion cycle
+  EXPECT_EQ(f1.speed, 2.0);  // and one normal command per tick
   EXPECT_EQ(d.tick().speed, 3.0);
   EXPECT_EQ(d.stats().commands, 3);
   d.post(make(Command::resume));  // normal: waits behind the push
@@ -223,9 +223,9 @@ TEST(Director, UrgentCommandsOvertakeNormalOnes) {
   d.post(speed(0.5));
   d.post(make(Command::reset));
   const Frame& f = d.tick();
-  EXPECT_EQ(f.index, 0);          // back to the start...
+  EXPECT_EQ(f.index, 0);  // back to the start...
   EXPECT_NEAR(f.time, kFirstFrameTime, 1e-12);
-  EXPECT_EQ(f.speed, 0.5);        // ...and then the speed
+  EXPECT_EQ(f.speed, 0.5);  // ...and then the speed
 }
 
 TEST(Director, PauseHoldsTheWatchesWhileFramesGoOn) {
@@ -336,7 +336,7 @@ TEST(Director, ASmallPushIsRecovered) {
 
 TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
   DirectorRates rates;
-  rates.display = 50.0;  // Hz: a tick is 0.02 s of simulated time
+  rates.display = 50.0;           // Hz: a tick is 0.02 s of simulated time
   constexpr double kSpeed = 4.0;  // the fastest factor (kSpeedFactor): 0.005 s of wall time per tick
   Director d(robot(), reference_gait(), rates);
   d.post(speed(kSpeed));
@@ -356,7 +356,7 @@ TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
 }
 
 TEST(Director, ALateTickIsAnOverrunAndTheScheduleMovesOn) {
-  Director d(robot(), reference_gait());  // 60 Hz: 16.7 ms per tick
+  Director d(robot(), reference_gait());                      // 60 Hz: 16.7 ms per tick
   constexpr auto kFrameWork = std::chrono::milliseconds(30);  // longer than a tick: every tick late
   constexpr auto kRunFor = std::chrono::milliseconds(400);
   std::atomic<bool> stop{false};
@@ -395,7 +395,7 @@ TEST(Director, TheProducerCountsCpuTimePerModuleAndIsReadableFromAnyThread) {
   EXPECT_GT(s.drawer.cpu_seconds, 0.0);
   EXPECT_GT(s.world.cpu_seconds, 0.0);
   EXPECT_GT(s.motion.cpu_seconds, s.world.cpu_seconds);  // 1000 Hz of dynamics against 100 Hz of ground checks
-  EXPECT_EQ(s.drawer.cycles, 120);  // 2 s at 60 Hz
-  EXPECT_EQ(s.motion.cycles, 2000);  // at 1 kHz
-  EXPECT_EQ(s.world.cycles, 200);  // at 100 Hz
+  EXPECT_EQ(s.drawer.cycles, 120);                       // 2 s at 60 Hz
+  EXPECT_EQ(s.motion.cycles, 2000);                      // at 1 kHz
+  EXPECT_EQ(s.world.cycles, 200);                        // at 100 Hz
 }

@@ -2,9 +2,9 @@
 // and the ZMP equations (9, 10) against the ZMP of the floor's wrench.
 #include "engine/dynamics.hpp"
 #include "engine/newton_euler.hpp"
-#include "reference_robot.hpp"
 #include "engine/urdf.hpp"
 #include "engine/zmp.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 

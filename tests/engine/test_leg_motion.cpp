@@ -32,7 +32,7 @@ LegGeometry body(double scale) {
   // The sole centre is a quarter of the 0.152 H foot ahead of the ankle (scripts/make_urdf.py), and
   // the ankle is Winter's 0.039 H above the sole.
   g.ankle_from_sole = Vec3(-0.038, 0.0, 0.039) * scale;
-  g.hip_width = 0.10 * scale;  // the URDF's hip_width = 0.1 H
+  g.hip_width = 0.10 * scale;                         // the URDF's hip_width = 0.1 H
   g.hip_from_pelvis = Vec3(0.0, -0.05 * scale, 0.0);  // the right hip, half the hip width to the right
   return g;
 }
@@ -55,8 +55,8 @@ struct Leg {
 };
 
 // From the hip down, for a pelvis of the given pitch.
-Leg down_from_hip(const LegGeometry& g, double scale, const Vec3& hip, double pelvis_pitch, double q_hip,
-                  double q_knee, double q_ankle) {
+Leg down_from_hip(const LegGeometry& g, double scale, const Vec3& hip, double pelvis_pitch, double q_hip, double q_knee,
+                  double q_ankle) {
   Leg leg;
   const double thigh = pelvis_pitch + q_hip, shank = thigh + q_knee;
   leg.foot_pitch = shank + q_ankle;
@@ -151,7 +151,8 @@ TEST_P(LegMotionCase, SupportFootIsFlatAndStillUnderTheHip) {
     const UpChain up = up_from_sole(geometry_, 0.0, j.q[0], j.q[1], j.q[2]);
     EXPECT_NEAR(j.q[0] + j.q[1] + j.q[2], 0.0, 1e-12) << "support foot pitch + pelvis pitch, s=" << phase(k);
     const PathPoint pelvis = motion_.pelvis(t);
-    const Vec3 hip = Vec3(pelvis.x, 0, pelvis.z) + Vec3(geometry_.hip_from_pelvis.x(), 0, geometry_.hip_from_pelvis.z());
+    const Vec3 hip =
+        Vec3(pelvis.x, 0, pelvis.z) + Vec3(geometry_.hip_from_pelvis.x(), 0, geometry_.hip_from_pelvis.z());
     EXPECT_LT((up.hip - hip).norm(), 1e-12) << "s=" << phase(k);
     // And back down the same leg from the pelvis path: the sole is at the origin, flat.
     const Leg down = down_from_hip(geometry_, scale(), hip, 0.0, j.q[2], j.q[1], j.q[0]);
@@ -317,9 +318,9 @@ TEST(LegMotionShape, PelvisRisesAndFallsLikeTheHumanPelvis) {
   // which comes a swing (1 - kToeOff of the cycle, the legs alike) after the other toe-off.
   const double begin = kOtherToeOff, end = begin + 1.0 - kToeOff;
   const auto [human_top, human_bottom] = extremes(read_column("pelvis_height_minus_mean_m"), begin, end);
-  EXPECT_NEAR(human_top, 0.5, 0.05);  // the human data: highest at mid-step ...
+  EXPECT_NEAR(human_top, 0.5, 0.05);                      // the human data: highest at mid-step ...
   EXPECT_TRUE(human_bottom < 0.1 || human_bottom > 0.9);  // ... lowest at an end
-  for (double L : {0.05, kReferenceLength, 0.35}) {  // m: short, the reference, long
+  for (double L : {0.05, kReferenceLength, 0.35}) {       // m: short, the reference, long
     const LegMotion motion(body(1.0), gait(), L, kReferencePeriod);
     double top = -INFINITY, bottom = INFINITY, at_top = 0.0;
     for (int k = 0; k <= 1000; ++k) {
@@ -357,8 +358,7 @@ TEST(LegMotionShape, SwingFootIsHighestWhenTheHumanSwingKneeIsMostBent) {
 
 TEST(LegMotionShape, ScaledBodyHasTheSameAngles) {
   for (double L : {0.05, kReferenceLength, 0.38}) {  // m: short, the reference, near the longest (0.400 m)
-    const LegMotion small(body(1.0), gait(), L, kReferencePeriod),
-        large(body(1.7), gait(), 1.7 * L, kReferencePeriod);
+    const LegMotion small(body(1.0), gait(), L, kReferencePeriod), large(body(1.7), gait(), 1.7 * L, kReferencePeriod);
     for (int k = 0; k <= 100; ++k) {
       LegJoints a, b;
       small.at(k / 100.0 * kReferencePeriod, a);
@@ -425,9 +425,14 @@ void expect_refused(const std::string& path, const std::string& where) {
 
 TEST(HumanGaitFile, MalformedContentIsRefusedWithItsLine) {
   // Line 15 is the row for 4 %; line 10 is the header; line 3 states the toe-off events.
-  expect_refused(corrupted_copy(15, "4,15.4221,7.4011,-2.4798,abc,16.0803,13.6005,8.0593,-0.0196,0.0599,0.1171,0.0854", "bad_number.csv"), ":15:");
+  expect_refused(corrupted_copy(15, "4,15.4221,7.4011,-2.4798,abc,16.0803,13.6005,8.0593,-0.0196,0.0599,0.1171,0.0854",
+                                "bad_number.csv"),
+                 ":15:");
   expect_refused(corrupted_copy(15, "4,15.4221,7.4011", "short_row.csv"), ":15:");
-  expect_refused(corrupted_copy(15, "2,15.4221,7.4011,-2.4798,23.4814,16.0803,13.6005,8.0593,-0.0196,0.0599,0.1171,0.0854", "not_increasing.csv"), ":15:");
+  expect_refused(
+      corrupted_copy(15, "2,15.4221,7.4011,-2.4798,23.4814,16.0803,13.6005,8.0593,-0.0196,0.0599,0.1171,0.0854",
+                     "not_increasing.csv"),
+      ":15:");
   expect_refused(corrupted_copy(10, "pct_gait_cycle,hip_flexion_deg", "bad_header.csv"), ":10:");
   expect_refused(corrupted_copy(3, "# no events here", "no_events.csv"), ": no comment line stating the gait events");
   expect_refused(testing::TempDir() + "does_not_exist.csv", ": cannot open");

@@ -3,10 +3,10 @@
 // step and the physics of its divergence, the tracking feedback over many steps, pushes, step
 // boundaries and gait changes.
 #include "engine/dynamics.hpp"
-#include "malloc_counter.hpp"
 #include "engine/motion_coordinator.hpp"
-#include "reference_robot.hpp"
 #include "engine/offline_stage.hpp"
+#include "malloc_counter.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -146,8 +146,7 @@ TEST_P(BothSupports, CompositeMassMatrixAndBiasEqualThePapers) {
     ASSERT_TRUE(held_foot_dynamics(tree, q, qd, ExternalForce{}, d));
     paper_dynamics(tree, q, qd, paper);
     for (int a = 0; a < kActuated; ++a)
-      for (int b = 0; b < kActuated; ++b)
-        EXPECT_NEAR(d.H_aa(a, b), paper.H(tree.dof_of[a], tree.dof_of[b]), 1e-10);
+      for (int b = 0; b < kActuated; ++b) EXPECT_NEAR(d.H_aa(a, b), paper.H(tree.dof_of[a], tree.dof_of[b]), 1e-10);
     EXPECT_LT((d.h - paper.h).cwiseAbs().maxCoeff(), 1e-10);
     EXPECT_LT((d.L * d.L.transpose() - d.H_aa).cwiseAbs().maxCoeff(), 1e-12);
   }
@@ -334,7 +333,7 @@ TEST(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
   }
   EXPECT_LT(worst, 1e-3);  // N m: the feed-forward does the walking
   // Off the nominal it acts: a push gives a correction of newton-metres.
-  m.push(Vec3(10.0, 0.0, 0.0), 0.1);  // N, s: one the walk recovers from (Push, below)
+  m.push(Vec3(10.0, 0.0, 0.0), 0.1);       // N, s: one the walk recovers from (Push, below)
   for (int k = 0; k < 50; ++k) m.cycle();  // 50 ms into it
   EXPECT_GT(max_abs(m.feedback()), 0.5);
 }
@@ -359,7 +358,7 @@ TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
     zmp_off = std::max(zmp_off, (m.zmp() - expected).norm());
   }
   ASSERT_FALSE(m.fallen()) << m.reason();
-  EXPECT_LT(worst, 1e-6);   // rad
+  EXPECT_LT(worst, 1e-6);    // rad
   EXPECT_LT(zmp_off, 1e-5);  // m
   // 110 steps of L forward, alternating feet, still on the ground.
   EXPECT_NEAR(m.support_origin().x(), kSteps * gait.step_length, 1e-5);
@@ -414,7 +413,7 @@ TEST(Push, ALargePushTipsItAndTheWalkStops) {
     const double t = m.time();
     const long step = m.step();
     for (int k = 0; k < 100; ++k) m.cycle();  // 0.1 s at 1 kHz
-    EXPECT_EQ(max_abs(m.q() - q), 0.0);  // no walking on
+    EXPECT_EQ(max_abs(m.q() - q), 0.0);       // no walking on
     EXPECT_EQ(m.step(), step);
     EXPECT_NEAR(m.time(), t + 0.1, 1e-9);  // while the time goes on
   }
@@ -515,7 +514,7 @@ TEST(Boundaries, AFootThatLandsTiltedIsHeldSoAndTheNextStepsLevelTheWalk) {
   constexpr double kBeforeTouchDown = 1.45;  // s: 50 ms before the second step lands, at 2 T = 1.5 s
   while (m.time() < kBeforeTouchDown - 1e-9) m.cycle();
   m.push(Vec3(-15.0, 0.0, 0.0), 0.1);  // N backwards, s: a push the walk recovers from
-  std::vector<double> pitch;  // of the held foot, at each boundary
+  std::vector<double> pitch;           // of the held foot, at each boundary
   long step = m.step();
   while (m.step() < 6 && !m.fallen()) {
     m.cycle();
@@ -523,7 +522,7 @@ TEST(Boundaries, AFootThatLandsTiltedIsHeldSoAndTheNextStepsLevelTheWalk) {
     step = m.step();
   }
   ASSERT_FALSE(m.fallen()) << m.reason();
-  ASSERT_EQ(pitch.size(), 5u);  // into steps 2 to 6
+  ASSERT_EQ(pitch.size(), 5u);          // into steps 2 to 6
   EXPECT_GT(std::abs(pitch[0]), 1e-5);  // rad: the landing right after the push
   EXPECT_LT(std::abs(pitch[3]), 1e-7);  // three steps later
   EXPECT_LT(pose_difference(m.last_boundary().before, m.last_boundary().after), 1e-12);

@@ -3,8 +3,8 @@
 // the periodicity condition, and the documented errors.
 #include "engine/kinematics.hpp"
 #include "engine/newton_euler.hpp"
-#include "reference_robot.hpp"
 #include "engine/offline_stage.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -188,7 +188,8 @@ TEST(Solver, SamplesFallOnConstantIntervalsFromZeroToT) {
   o.rate = 200.0;
   const Solution s = solve_gait(robot().model, robot().human, GaitParameters{}, o);
   ASSERT_EQ(s.samples.size(), 151u);  // 0.75 s at 200 Hz, both ends
-  for (std::size_t k = 0; k < s.samples.size(); ++k) EXPECT_EQ(s.samples.t[k], 0.0 + static_cast<double>(k) * (1.0 / 200.0));
+  for (std::size_t k = 0; k < s.samples.size(); ++k)
+    EXPECT_EQ(s.samples.t[k], 0.0 + static_cast<double>(k) * (1.0 / 200.0));
 }
 
 TEST(Solver, TrunkStaysUprightWithinAFewTensOfDegreesOnTheReferenceGait) {

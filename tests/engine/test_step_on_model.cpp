@@ -2,10 +2,10 @@
 // support trees (3-D forward kinematics, not the planar one the leg motion was built with), and
 // the trunk's flow making no heap allocation.
 #include "engine/kinematics.hpp"
-#include "malloc_counter.hpp"
-#include "engine/periodic_gait.hpp"
-#include "reference_robot.hpp"
 #include "engine/offline_stage.hpp"
+#include "engine/periodic_gait.hpp"
+#include "malloc_counter.hpp"
+#include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
 

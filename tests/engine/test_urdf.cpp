@@ -38,8 +38,7 @@ const Model& bopbop() {
 }
 
 // `text` with the first `from` after the first `after` replaced by `to`.
-std::string edited(std::string text, const std::string& from, const std::string& to,
-                   const std::string& after = "") {
+std::string edited(std::string text, const std::string& from, const std::string& to, const std::string& after = "") {
   const std::size_t at = text.find(from, text.find(after));
   EXPECT_NE(at, std::string::npos) << from << " after " << after;
   if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -48,8 +47,7 @@ std::string edited(std::string text, const std::string& from, const std::string&
 
 // A file of this process's own (ctest runs every test as a process of its own, maybe at once).
 std::string write_temp(const std::string& name, const std::string& text) {
-  std::string path =
-      ::testing::TempDir() + "bopbop_" + name + "_" + std::to_string(::getpid()) + ".urdf";
+  std::string path = ::testing::TempDir() + "bopbop_" + name + "_" + std::to_string(::getpid()) + ".urdf";
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -61,16 +59,17 @@ constexpr const char* kRotatedTrunkInertial = "0.3 0.2 0.1";  // roll, pitch, ya
 const Model& rotated_bopbop() {
   static const Model model = [] {
     std::string text = read_text(kUrdf);
-    const std::array<std::array<const char*, 2>, 7> rotations = {{
-        {"right_hip_pitch", "0 0 0.1"}, {"left_hip_pitch", "0 0 -0.1"},
-        {"right_knee_pitch", "0 0.2 0"}, {"left_knee_pitch", "0 0.2 0"},
-        {"right_ankle_pitch", "0 -0.35 0"}, {"left_ankle_pitch", "0 -0.35 0"},
-        {"waist_roll", "0.1 0 0"}}};
+    const std::array<std::array<const char*, 2>, 7> rotations = {{{"right_hip_pitch", "0 0 0.1"},
+                                                                  {"left_hip_pitch", "0 0 -0.1"},
+                                                                  {"right_knee_pitch", "0 0.2 0"},
+                                                                  {"left_knee_pitch", "0 0.2 0"},
+                                                                  {"right_ankle_pitch", "0 -0.35 0"},
+                                                                  {"left_ankle_pitch", "0 -0.35 0"},
+                                                                  {"waist_roll", "0.1 0 0"}}};
     for (const auto& [joint, rpy] : rotations)
       text = edited(text, "rpy=\"0 0 0\"", std::string("rpy=\"") + rpy + "\"",
                     std::string("<joint name=\"") + joint + "\"");
-    text = edited(text, "rpy=\"0 0 0\"", std::string("rpy=\"") + kRotatedTrunkInertial + "\"",
-                  "<link name=\"trunk\">");
+    text = edited(text, "rpy=\"0 0 0\"", std::string("rpy=\"") + kRotatedTrunkInertial + "\"", "<link name=\"trunk\">");
     const std::string path = write_temp("rotated", text);
     Model loaded = load_model(path);
     std::filesystem::remove(path);
@@ -86,9 +85,12 @@ std::vector<std::string> csv_fields(const std::string& line) {
   std::vector<std::string> fields(1);
   bool quoted = false;
   for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) fields.emplace_back();
-    else fields.back() += c;
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      fields.emplace_back();
+    else
+      fields.back() += c;
   }
   return fields;
 }
@@ -116,12 +118,8 @@ double fraction(const std::string& segment, const std::string& column) {
   static const Table table = read_table();
   return std::stod(table.at(segment).at(column));
 }
-double mass_fraction(const std::string& segment) {
-  return fraction(segment, "mass_fraction_of_body_mass");
-}
-double length_fraction(const std::string& segment) {
-  return fraction(segment, "segment_length_fraction_of_height");
-}
+double mass_fraction(const std::string& segment) { return fraction(segment, "mass_fraction_of_body_mass"); }
+double length_fraction(const std::string& segment) { return fraction(segment, "segment_length_fraction_of_height"); }
 // Winter Fig. 4.1 fractions of H that the CSV gives in its notes only.
 constexpr double kAnkleHeight = 0.039, kFootBreadth = 0.055;
 
@@ -151,9 +149,8 @@ TEST(urdfBody, TotalMassIsTheStatedMassAndTheTableSum) {
   const double M = stated().mass;
   EXPECT_NEAR(m.mass, M, 1e-9 * M);
   // HAT (head, arms, trunk, pelvis) and two legs of thigh, shank and foot: the whole body.
-  const double table_sum =
-      mass_fraction("HAT (head arms trunk)") +
-      2 * (mass_fraction("thigh") + mass_fraction("leg (shank)") + mass_fraction("foot"));
+  const double table_sum = mass_fraction("HAT (head arms trunk)") +
+                           2 * (mass_fraction("thigh") + mass_fraction("leg (shank)") + mass_fraction("foot"));
   EXPECT_NEAR(m.mass, table_sum * M, 1e-9 * M);
   double links = 0.0;
   for (const Link& link : m.links) links += link.inertia.mass;
@@ -164,13 +161,12 @@ TEST(urdfBody, SegmentMassesAreTheTableFractions) {
   const Model& m = bopbop();
   const double M = stated().mass;
   EXPECT_NEAR(m.links[m.pelvis].inertia.mass, mass_fraction("pelvis") * M, kTight);
-  EXPECT_NEAR(m.links[m.trunk].inertia.mass,
-              (mass_fraction("HAT (head arms trunk)") - mass_fraction("pelvis")) * M, kTight);
+  EXPECT_NEAR(m.links[m.trunk].inertia.mass, (mass_fraction("HAT (head arms trunk)") - mass_fraction("pelvis")) * M,
+              kTight);
   for (const char* side : {"right", "left"}) {
     const std::string s = side;
     EXPECT_NEAR(m.links[link_index(s + "_thigh")].inertia.mass, mass_fraction("thigh") * M, kTight);
-    EXPECT_NEAR(m.links[link_index(s + "_shank")].inertia.mass, mass_fraction("leg (shank)") * M,
-                kTight);
+    EXPECT_NEAR(m.links[link_index(s + "_shank")].inertia.mass, mass_fraction("leg (shank)") * M, kTight);
     EXPECT_NEAR(m.links[link_index(s + "_foot")].inertia.mass, mass_fraction("foot") * M, kTight);
   }
   EXPECT_EQ(m.links[link_index("waist")].inertia.mass, 0.0);
@@ -184,10 +180,8 @@ TEST(urdfBody, SegmentLengthsAreTheTableFractionsOfHeight) {
   EXPECT_NEAR(m.leg.thigh, length_fraction("thigh") * H, kTight);
   EXPECT_NEAR(m.leg.shank, length_fraction("leg (shank)") * H, kTight);
   for (Side s : {Side::right, Side::left}) {
-    EXPECT_NEAR(m.joints[knee_of(s)].origin.translation().norm(), length_fraction("thigh") * H,
-                kTight);
-    EXPECT_NEAR(m.joints[ankle_of(s)].origin.translation().norm(),
-                length_fraction("leg (shank)") * H, kTight);
+    EXPECT_NEAR(m.joints[knee_of(s)].origin.translation().norm(), length_fraction("thigh") * H, kTight);
+    EXPECT_NEAR(m.joints[ankle_of(s)].origin.translation().norm(), length_fraction("leg (shank)") * H, kTight);
   }
   EXPECT_NEAR(m.sole.length, length_fraction("foot") * H, kTight);
   EXPECT_NEAR(m.sole.width, kFootBreadth * H, kTight);
@@ -197,8 +191,7 @@ TEST(urdfBody, SegmentLengthsAreTheTableFractionsOfHeight) {
   EXPECT_TRUE(m.leg.hip_from_pelvis.isApprox(Vec3(0, -0.5 * body.hip_width * H, 0), kTight));
   // The pen at glenohumeral height: greater trochanter (the hip line) + 0.288 H.
   const Pose waist = m.joints[waist_pitch].origin * m.joints[waist_roll].origin;
-  EXPECT_NEAR((waist * m.pen).translation().z(), length_fraction("HAT (head arms trunk)") * H,
-              kTight);
+  EXPECT_NEAR((waist * m.pen).translation().z(), length_fraction("HAT (head arms trunk)") * H, kTight);
   EXPECT_EQ(m.pen_link, m.trunk);
 }
 
@@ -208,24 +201,22 @@ TEST(urdfBody, HatCentreOfMassIsWintersAboveTheHipLine) {
   const Link& pelvis = m.links[m.pelvis];
   const Link& trunk = m.links[m.trunk];
   const Pose trunk_in_pelvis = m.joints[waist_pitch].origin * m.joints[waist_roll].origin;
-  const Vec3 hat_com = (pelvis.inertia.mass * pelvis.inertia.com +
-                        trunk.inertia.mass * (trunk_in_pelvis * trunk.inertia.com)) /
-                       (pelvis.inertia.mass + trunk.inertia.mass);
+  const Vec3 hat_com =
+      (pelvis.inertia.mass * pelvis.inertia.com + trunk.inertia.mass * (trunk_in_pelvis * trunk.inertia.com)) /
+      (pelvis.inertia.mass + trunk.inertia.mass);
   const double hat_length = length_fraction("HAT (head arms trunk)") * H;
-  EXPECT_NEAR(hat_com.z(),
-              fraction("HAT (head arms trunk)", "com_from_proximal_fraction_of_length") *
-                  hat_length,
+  EXPECT_NEAR(hat_com.z(), fraction("HAT (head arms trunk)", "com_from_proximal_fraction_of_length") * hat_length,
               kTight);
 }
 
 // URDF's <inertial> rpy (R = Rz(yaw) Ry(pitch) Rx(roll)) turns the tensor: I_link = R I R^T.
 TEST(urdfBody, InertialOriginRotatesTheTensor) {
   const Mat3 R = (Eigen::AngleAxisd(0.1, Vec3::UnitZ()) * Eigen::AngleAxisd(0.2, Vec3::UnitY()) *
-                  Eigen::AngleAxisd(0.3, Vec3::UnitX())).toRotationMatrix();
+                  Eigen::AngleAxisd(0.3, Vec3::UnitX()))
+                     .toRotationMatrix();
   const Inertia& plain = bopbop().links[bopbop().trunk].inertia;
   const Inertia& turned = rotated_bopbop().links[rotated_bopbop().trunk].inertia;
-  EXPECT_LT((turned.rotational - R * plain.rotational * R.transpose()).cwiseAbs().maxCoeff(),
-            kTight);
+  EXPECT_LT((turned.rotational - R * plain.rotational * R.transpose()).cwiseAbs().maxCoeff(), kTight);
   EXPECT_TRUE(turned.com.isApprox(plain.com, kTight));
 }
 
@@ -254,7 +245,7 @@ Pose rotation(const Vec3& axis, double q) {
 // The sign conventions the URDF's header states, checked on the child = parent O R(a, q) rule.
 TEST(urdfBody, SignConventionsAreTheFilesOwn) {
   const Model& m = bopbop();
-  auto moved = [&](int j, const Vec3& point) {  // a point of the child link, in the parent
+  auto moved = [&](int j, const Vec3& point) {                              // a point of the child link, in the parent
     return (m.joints[j].origin * rotation(m.joints[j].axis, 0.3)) * point;  // any positive angle, rad
   };
   const Vec3 down(0, 0, -0.1), up(0, 0, 0.1), toe(0.1, 0, 0);
@@ -349,9 +340,7 @@ TreeQ tree_q(const SupportTree& tree, const ActuatedQ& q, double floor_roll_q, d
   return t;
 }
 
-double max_difference(const Pose& a, const Pose& b) {
-  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
-}
+double max_difference(const Pose& a, const Pose& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
 
 class UrdfSupportTree : public ::testing::TestWithParam<Side> {
  protected:
@@ -363,9 +352,9 @@ class UrdfSupportTree : public ::testing::TestWithParam<Side> {
 TEST_P(UrdfSupportTree, OrderAndActuatedIndices) {
   const Side support = GetParam(), swing = other(support);
   EXPECT_EQ(tree.support, support);
-  const std::array<int, kDof> expected = {-1, -1, ankle_of(support), knee_of(support),
-                                          hip_of(support), waist_pitch, waist_roll,
-                                          hip_of(swing), knee_of(swing), ankle_of(swing)};
+  const std::array<int, kDof> expected = {
+      -1,          -1,         ankle_of(support), knee_of(support), hip_of(support),
+      waist_pitch, waist_roll, hip_of(swing),     knee_of(swing),   ankle_of(swing)};
   for (int j = 0; j < kDof; ++j) {
     EXPECT_EQ(tree.body[j].actuated, expected[j]) << j;
     if (expected[j] >= 0) {
@@ -415,8 +404,7 @@ TEST_P(UrdfSupportTree, ForwardKinematicsEqualsTheUrdfChain) {
 TEST_P(UrdfSupportTree, StandingAtZeroAngles) {
   const Side support = GetParam();
   const std::vector<Pose> pose = tree_link_poses(m, tree, TreeQ{});
-  const Vec3 sole_centre(m.sole.centre.x(), lateral_sign(support) * m.sole.centre.y(),
-                         m.sole.centre.z());
+  const Vec3 sole_centre(m.sole.centre.x(), lateral_sign(support) * m.sole.centre.y(), m.sole.centre.z());
   EXPECT_LT((pose[foot] * sole_centre).norm(), kTight);
   EXPECT_TRUE(pose[foot].linear().isApprox(Mat3::Identity(), kTight));
   const double H = stated().height;
@@ -424,9 +412,7 @@ TEST_P(UrdfSupportTree, StandingAtZeroAngles) {
   const Vec3 pelvis = pose[m.pelvis].translation();
   EXPECT_NEAR(pelvis.x(), ankle.x(), kTight);
   EXPECT_NEAR(pelvis.y() - ankle.y(), lateral_sign(support) * 0.5 * m.leg.hip_width, kTight);
-  EXPECT_NEAR(pelvis.z(),
-              (length_fraction("thigh") + length_fraction("leg (shank)") + kAnkleHeight) * H,
-              kTight);
+  EXPECT_NEAR(pelvis.z(), (length_fraction("thigh") + length_fraction("leg (shank)") + kAnkleHeight) * H, kTight);
   EXPECT_NEAR(ankle.z(), kAnkleHeight * H, kTight);
 }
 
@@ -470,8 +456,7 @@ void expect_tree_inertia_is_the_links(const Model& m, Side support) {
   const Pose align = tree_link_poses(m, tree, tq)[foot] * urdf[foot].inverse();
   std::vector<std::pair<Inertia, Pose>> bodies, links;
   for (int j = 0; j < kDof; ++j) bodies.emplace_back(tree.body[j].inertia, body[j]);
-  for (std::size_t l = 0; l < m.links.size(); ++l)
-    links.emplace_back(m.links[l].inertia, align * urdf[l]);
+  for (std::size_t l = 0; l < m.links.size(); ++l) links.emplace_back(m.links[l].inertia, align * urdf[l]);
   const WholeBody a = whole_body(bodies), b = whole_body(links);
   EXPECT_NEAR(a.mass, b.mass, kTight);
   EXPECT_LT((a.com - b.com).norm(), kTight);
@@ -483,8 +468,7 @@ TEST_P(UrdfSupportTree, BodyInertiasAreTheLinksMoved) {
   expect_tree_inertia_is_the_links(rotated_bopbop(), GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(urdfBothFeet, UrdfSupportTree,
-                         ::testing::Values(Side::right, Side::left),
+INSTANTIATE_TEST_SUITE_P(urdfBothFeet, UrdfSupportTree, ::testing::Values(Side::right, Side::left),
                          [](const auto& side) { return std::string(side_name(side.param)); });
 
 // ------------------------------------------------------------------------- bad URDFs
@@ -523,8 +507,7 @@ class UrdfErrors : public ::testing::Test {
   }
 };
 
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
 
 TEST_F(UrdfErrors, TheUnchangedCopyLoads) {
   path = write_temp("unchanged", text);
@@ -554,8 +537,9 @@ TEST_F(UrdfErrors, RemovedAndRenamedJointsAreNamed) {
   replace("name=\"waist_roll\"", "name=\"waist_yaw\"");
   const std::string message = error();
   EXPECT_CONTAINS(message, path + ":");
-  EXPECT_CONTAINS(message, "missing joint(s) left_knee_pitch, waist_roll; BopBop needs "
-                           "right_ankle_pitch, right_knee_pitch, right_hip_pitch");
+  EXPECT_CONTAINS(message,
+                  "missing joint(s) left_knee_pitch, waist_roll; BopBop needs "
+                  "right_ankle_pitch, right_knee_pitch, right_hip_pitch");
 }
 
 TEST_F(UrdfErrors, RenamedJointIsMissingAndUnexpected) {
@@ -566,15 +550,15 @@ TEST_F(UrdfErrors, RenamedJointIsMissingAndUnexpected) {
 }
 
 TEST_F(UrdfErrors, PrismaticJointIsNamed) {
-  replace("<joint name=\"left_hip_pitch\" type=\"revolute\">",
-          "<joint name=\"left_hip_pitch\" type=\"prismatic\">");
+  replace("<joint name=\"left_hip_pitch\" type=\"revolute\">", "<joint name=\"left_hip_pitch\" type=\"prismatic\">");
   EXPECT_CONTAINS(error(), "left_hip_pitch is prismatic, BopBop needs a revolute joint");
 }
 
 TEST_F(UrdfErrors, KneeOnTheOtherSidesThighIsNamed) {
   replace("<parent link=\"right_thigh\"/>", "<parent link=\"left_thigh\"/>");
-  EXPECT_CONTAINS(error(), "right_knee_pitch hangs from left_thigh; BopBop needs it on "
-                           "right_thigh (right_hip_pitch's child)");
+  EXPECT_CONTAINS(error(),
+                  "right_knee_pitch hangs from left_thigh; BopBop needs it on "
+                  "right_thigh (right_hip_pitch's child)");
 }
 
 TEST_F(UrdfErrors, MissingPenIsNamed) {

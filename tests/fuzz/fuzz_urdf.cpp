@@ -2,8 +2,8 @@
 // refuses with a ModelError whose message starts with the source's name, or gives a model the
 // physics can use: finite positive masses and sole, unit joint axes, ordered joint limits.
 // Anything else thrown is a bug (urdf.hpp promises ModelError).
-#include "fuzz_check.hpp"
 #include "engine/urdf.hpp"
+#include "fuzz_check.hpp"
 
 #include <cmath>
 #include <cstdint>

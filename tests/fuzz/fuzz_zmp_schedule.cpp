@@ -5,8 +5,8 @@
 //
 // The input is text: whitespace-separated numbers as strtod reads them (decimals, hex floats,
 // inf, nan), the step period (s) first, then until, x, y (m) for each segment.
-#include "fuzz_check.hpp"
 #include "engine/semi_inverse.hpp"
+#include "fuzz_check.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -72,7 +72,8 @@ TEST(CachedBody, IfNoneMatchWithItsEtagIsNotModified) {
   const std::string etag = header(answers.at(0), "ETag");
   ASSERT_FALSE(etag.empty());
 
-  for (const std::string& tag : {etag, "W/" + etag, "\"x\" , " + etag, std::string("*")}) cache.respond(keep, tag, kRequest);
+  for (const std::string& tag : {etag, "W/" + etag, "\"x\" , " + etag, std::string("*")})
+    cache.respond(keep, tag, kRequest);
   cache.respond(keep, "\"x\"", kRequest);
   ASSERT_EQ(answers.size(), 6u);  // the first, the four that hold the ETag, the one that does not
   for (std::size_t i = 1; i < 5; ++i) {

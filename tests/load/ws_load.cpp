@@ -244,24 +244,24 @@ int main(int argc, char** argv) {
     const auto delta = [&](const char* group, const char* key) {
       return after[group][key].get<double>() - before[group][key].get<double>();
     };
-    const nlohmann::json result = {{"clients", o.clients},
-                                   {"seconds", elapsed},
-                                   {"frames_per_client_per_s",
-                                    {{"min", *std::min_element(rates.begin(), rates.end())},
-                                     {"mean", std::accumulate(rates.begin(), rates.end(), 0.0) /
-                                                  static_cast<double>(rates.size())},
-                                     {"max", *std::max_element(rates.begin(), rates.end())}}},
-                                   {"frame_interval_ms",
-                                    {{"p50", percentile(intervals, 50)},
-                                     {"p99", percentile(intervals, 99)},
-                                     {"max", *std::max_element(intervals.begin(), intervals.end())}}},
-                                   {"server_cpu_cores", delta("server", "cpu_seconds") / elapsed},
-                                   {"director_modules_cpu_cores", (module_cpu(after) - module_cpu(before)) / elapsed},
-                                   {"frames_dropped", delta("server", "frames_dropped")},
-                                   {"frames_lost", frames_lost},
-                                   {"sequence_errors", sequence_errors},
-                                   {"clients_losing_frames", clients_losing},
-                                   {"overruns", delta("director", "overruns")}};
+    const nlohmann::json result = {
+        {"clients", o.clients},
+        {"seconds", elapsed},
+        {"frames_per_client_per_s",
+         {{"min", *std::min_element(rates.begin(), rates.end())},
+          {"mean", std::accumulate(rates.begin(), rates.end(), 0.0) / static_cast<double>(rates.size())},
+          {"max", *std::max_element(rates.begin(), rates.end())}}},
+        {"frame_interval_ms",
+         {{"p50", percentile(intervals, 50)},
+          {"p99", percentile(intervals, 99)},
+          {"max", *std::max_element(intervals.begin(), intervals.end())}}},
+        {"server_cpu_cores", delta("server", "cpu_seconds") / elapsed},
+        {"director_modules_cpu_cores", (module_cpu(after) - module_cpu(before)) / elapsed},
+        {"frames_dropped", delta("server", "frames_dropped")},
+        {"frames_lost", frames_lost},
+        {"sequence_errors", sequence_errors},
+        {"clients_losing_frames", clients_losing},
+        {"overruns", delta("director", "overruns")}};
     std::cout << result.dump(2) << "\n";
     return 0;
   } catch (const std::exception& e) {

@@ -1,8 +1,8 @@
 // The trends of the paper's section 4 on BopBop's own sweeps (the study `bopbop figures` draws).
 // Where BopBop reproduces a claim the test asserts the claim; where docs/results.md reports it
 // as not reproduced, the test asserts what BopBop does instead, so that a change is noticed.
-#include "study/figures.hpp"
 #include "reference_robot.hpp"
+#include "study/figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,8 +44,8 @@ std::size_t index_at(const Sweep& sweep, Quantity swept, double value) {
   for (std::size_t i = first; i < last; ++i) {
     const StudyPoint &a = sweep.points[i], &b = sweep.points[i + 1];
     if (direction * (q(b) - q(a)) <= 0)
-      return ::testing::AssertionFailure() << (direction > 0 ? "does not rise" : "does not fall") << " from " << swept(a)
-                                           << " (" << q(a) << ") to " << swept(b) << " (" << q(b) << ")";
+      return ::testing::AssertionFailure() << (direction > 0 ? "does not rise" : "does not fall") << " from "
+                                           << swept(a) << " (" << q(a) << ") to " << swept(b) << " (" << q(b) << ")";
   }
   return ::testing::AssertionSuccess();
 }
@@ -76,8 +76,8 @@ TEST(FigureStudy, EveryGridPointHasAPeriodicGaitAndEveryPenValueAPath) {
     ADD_FAILURE() << "T = " << r.gait.step_period << ", L = " << r.gait.step_length << ": " << r.error_message;
   EXPECT_EQ(s.by_period.points.size(), 29u);  // 0.5 to 1.2 s by 0.025 s, both ends: the whole accepted range
   EXPECT_EQ(s.by_length.points.size(), 31u);  // 0.05 to 0.34 m by 0.01 m, and 0.204 m
-  EXPECT_EQ(s.by_period.paths.size(), 6u);  // the pen paths of Figure 4: 0.5, 0.6, 0.75, 0.9, 1.05, 1.2 s
-  EXPECT_EQ(s.by_length.paths.size(), 5u);  // of Figure 6: 0.06, 0.13, 0.204, 0.27, 0.34 m
+  EXPECT_EQ(s.by_period.paths.size(), 6u);    // the pen paths of Figure 4: 0.5, 0.6, 0.75, 0.9, 1.05, 1.2 s
+  EXPECT_EQ(s.by_length.paths.size(), 5u);    // of Figure 6: 0.06, 0.13, 0.204, 0.27, 0.34 m
 }
 
 // The drawn paths: the second step must continue the first (the mirror onto the left foot,
@@ -89,8 +89,8 @@ TEST(FigureStudy, PenPathsChainTwoMirroredSteps) {
       const std::size_t n = (p.size() + 1) / 2;  // samples of one step; the boundary sample is shared
       ASSERT_NEAR(p[n - 1].phase, 1.0, 1e-12);
       const auto gap = [&p](std::size_t k) { return std::hypot(p[k + 1].x - p[k].x, p[k + 1].y - p[k].y); };
-      EXPECT_LT(gap(n - 1), 2.0 * gap(n - 2) + 1e-6) << "a jump at the step boundary, L = " << path.gait.step_length
-                                                     << ", T = " << path.gait.step_period;
+      EXPECT_LT(gap(n - 1), 2.0 * gap(n - 2) + 1e-6)
+          << "a jump at the step boundary, L = " << path.gait.step_length << ", T = " << path.gait.step_period;
       EXPECT_NEAR(p.back().x - p.front().x, 2 * path.gait.step_length, 1e-6);
       EXPECT_NEAR(p.back().y, p.front().y, 1e-6);
       EXPECT_NEAR(p[n - 1].y, -p.front().y, 1e-6);  // the mirror image about the walking line
@@ -103,7 +103,8 @@ TEST(Figure4, TheLongerTheStepPeriodTheFurtherTheTrunkMovesSideways) {
   const Sweep& s = study().by_period;
   EXPECT_TRUE(moves(s, period, lateral_excursion, +1));
   for (std::size_t i = 1; i < s.paths.size(); ++i)
-    EXPECT_GT(lateral_range(s.paths[i]), lateral_range(s.paths[i - 1])) << "drawn path at T = " << s.paths[i].gait.step_period;
+    EXPECT_GT(lateral_range(s.paths[i]), lateral_range(s.paths[i - 1]))
+        << "drawn path at T = " << s.paths[i].gait.step_period;
   // Not a marginal effect: the excursion more than doubles over the accepted periods.
   EXPECT_GT(lateral_excursion(s.points.back()), 2.0 * lateral_excursion(s.points.front()));
 }
@@ -193,17 +194,18 @@ TEST(Figure7, PowerDoesNotTurnOverPast0270m) {
 TEST(Figure7, TrunkInclinationStaysFarFrom45DegreesAndNearlyConstant) {
   const Sweep& s = study().by_length;
   EXPECT_LT(inclination(s.points[index_at(s, length, kPaperTurnoverLength)]), 15.0 * kDeg);
-  const auto [lo, hi] = std::minmax_element(s.points.begin(), s.points.end(), [](const StudyPoint& a, const StudyPoint& b) {
-    return inclination(a) < inclination(b);
-  });
+  const auto [lo, hi] =
+      std::minmax_element(s.points.begin(), s.points.end(),
+                          [](const StudyPoint& a, const StudyPoint& b) { return inclination(a) < inclination(b); });
   EXPECT_LT(inclination(*hi) - inclination(*lo), 3.0 * kDeg);
-  for (const StudyPoint& p : s.points) EXPECT_LT(std::abs(p.summary.trunk_pitch_mean), 5.0 * kDeg) << "L = " << length(p);
+  for (const StudyPoint& p : s.points)
+    EXPECT_LT(std::abs(p.summary.trunk_pitch_mean), 5.0 * kDeg) << "L = " << length(p);
 }
 
 // The verdicts `bopbop figures` prints and docs/results.md reports, in the paper's order.
 TEST(Claims, VerdictsAreThoseDocsResultsReports) {
   const std::vector<Claim> claims = read_claims(study());
-  const std::vector<Verdict> expected = {Verdict::holds, Verdict::holds,  Verdict::partly,
+  const std::vector<Verdict> expected = {Verdict::holds,  Verdict::holds, Verdict::partly,
                                          Verdict::partly, Verdict::holds, Verdict::not_reproduced};
   ASSERT_EQ(claims.size(), expected.size());
   for (std::size_t i = 0; i < claims.size(); ++i)

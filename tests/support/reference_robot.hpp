@@ -11,8 +11,6 @@ inline const Robot& robot() {
   return r;
 }
 
-inline const Model& model() {
-  return robot().model;
-}
+inline const Model& model() { return robot().model; }
 
 }  // namespace bopbop::test_support
