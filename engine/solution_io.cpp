@@ -35,8 +35,10 @@ ZmpSchedule schedule_from_json(const json& j) {
         has_x = true;
       } else if (key == "y")
         seg.y = number_field(value, name + ".y");
-      else
-        throw ParameterError(name + "." + key, "unknown field " + name + "." + key + " (accepted: until, x, y)");
+      else {
+        const std::string field = name + "." + key;
+        throw ParameterError(field, "unknown field " + field + " (accepted: until, x, y)");
+      }
     }
     if (!has_until) throw ParameterError(name + ".until", name + ".until is required");
     if (!has_x) throw ParameterError(name + ".x", name + ".x is required");

@@ -82,7 +82,7 @@ void check_no_loops(const std::string& path, const TiXmlElement* robot) {
     state[link] = 1;
     const auto out = children.find(link);
     for (const std::string& next : out == children.end() ? std::vector<std::string>() : out->second) {
-      if (state[next] == 1) throw ModelError(path + ": the joints make a loop through link " += next);
+      if (state[next] == 1) throw ModelError(path + ": the joints make a loop through link " + next);
       if (state[next] == 0) visit(next);
     }
     state[link] = 2;

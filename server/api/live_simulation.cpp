@@ -16,7 +16,7 @@ nlohmann::json solved_gait_json(const Solution& solution) {
 
 LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
                                DirectorRates rates)
-    : broadcast_(broadcast), director_(robot, gait, rates), writer_(robot.model), walked_(gait) {}
+    : broadcast_(broadcast), director_(robot, gait, rates), writer_(robot.model), walked_(std::move(gait)) {}
 
 LiveSimulation::~LiveSimulation() { stop(); }
 

@@ -100,7 +100,7 @@ bool is_preset_file(const fs::directory_entry& entry) {
 
 }  // namespace
 
-PresetStore::PresetStore(fs::path folder, std::size_t max_presets)
+PresetStore::PresetStore(const fs::path& folder, std::size_t max_presets)
     : folder_(fs::absolute(folder).lexically_normal()), max_(max_presets) {
   create_durably(folder_);
   remove_temporaries(folder_);

@@ -19,7 +19,7 @@ class PresetStore {
  public:
   /// Creates the folder (made absolute) if missing, and removes the temporary files of a server
   /// killed mid-write. @throws std::filesystem::filesystem_error when the folder cannot be made.
-  PresetStore(std::filesystem::path folder, std::size_t max_presets);
+  PresetStore(const std::filesystem::path& folder, std::size_t max_presets);
 
   /// A name is 1 to 64 of A-Z a-z 0-9 _ - (so that it is a safe file name).
   /// @throws ApiError 400 naming "name" otherwise.

@@ -32,7 +32,7 @@ bool names(const std::string& if_none_match, const std::string& etag) {
 }
 
 // What `make` threw, as an answer: only an ApiError's text is meant for the client.
-ApiResponse error_answer(std::exception_ptr error, const RequestLine& request) {
+ApiResponse error_answer(const std::exception_ptr& error, const RequestLine& request) {
   try {
     std::rethrow_exception(error);
   } catch (const ApiError& e) {
@@ -51,7 +51,7 @@ CachedBody::CachedBody(std::function<std::string()> make, std::function<void(std
 
 void CachedBody::respond(Responder respond, const std::string& if_none_match, const RequestLine& request) {
   auto answer = [respond = std::move(respond), if_none_match, request](const std::shared_ptr<const Body>& body,
-                                                                       std::exception_ptr error) {
+                                                                       const std::exception_ptr& error) {
     respond(error ? error_answer(error, request) : response_for(*body, if_none_match));
   };
   std::unique_lock<std::mutex> lock(mutex_);

@@ -19,7 +19,7 @@ void Site::handle(const ApiRequest& request, Responder respond) const {
   }
   if (changes_state(request.method) && !authorized(access_, request.authorization))
     return respond(unauthorized_response(request.method));
-  if (is_api) return api_(request, std::move(respond));
+  if (is_api) return api_(request, respond);
   if (std::find(stream_paths_.begin(), stream_paths_.end(), request.path) != stream_paths_.end()) {
     ApiResponse response = error_response(ApiError(
         426, "upgrade_required", request.path + " is a WebSocket: connect with an Upgrade: websocket request"));

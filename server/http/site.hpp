@@ -16,7 +16,7 @@
 namespace bopbop::http {
 
 /// Answers a request through the responder exactly once, now or later from another thread; never throws.
-using RequestHandler = std::function<void(const ApiRequest&, Responder)>;
+using RequestHandler = std::function<void(const ApiRequest&, const Responder&)>;
 
 class Site {
  public:

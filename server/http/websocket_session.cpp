@@ -31,7 +31,7 @@ WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Broadcast& bro
 
 WebSocketSession::~WebSocketSession() { leave(); }
 
-void WebSocketSession::run(beast::http::request<beast::http::string_body> upgrade) {
+void WebSocketSession::run(const beast::http::request<beast::http::string_body>& upgrade) {
   beast::error_code ignored;
   auto& socket = beast::get_lowest_layer(ws_).socket();
   // A small kernel buffer: a stalled client holds about a second of frames there, not megabytes.

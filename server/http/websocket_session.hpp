@@ -24,7 +24,7 @@ class WebSocketSession : public MessageSink, public std::enable_shared_from_this
                    std::shared_ptr<const std::string> hello, ConnectionSlot slot);
   ~WebSocketSession() override;
 
-  void run(boost::beast::http::request<boost::beast::http::string_body> upgrade);
+  void run(const boost::beast::http::request<boost::beast::http::string_body>& upgrade);
   void deliver(const OutgoingMessage& message) override;
   void close() override;
 

@@ -30,6 +30,7 @@ std::vector<double> range_values(const std::string& field, double from, double t
     throw ParameterError(field, out.str());
   }
   std::vector<double> values;
+  values.reserve(static_cast<std::size_t>(count));
   // from + i * step can round past `to` (0.5 + 14 * 0.05 = 1.2000000000000002): the grid's end is `to`.
   for (int i = 0; i < static_cast<int>(count); ++i) values.push_back(std::min(from + i * step, to));
   return values;

@@ -407,7 +407,7 @@ TEST(HumanGaitFile, LoadsTheShippedCycle) {
 // The shipped file with one line replaced (1-based), written to a temporary file.
 std::string corrupted_copy(int line_number, const std::string& replacement, const std::string& name) {
   std::ifstream in(kGaitFile);
-  const std::string path = testing::TempDir() + name;
+  std::string path = testing::TempDir() + name;
   std::ofstream out(path);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) out << (n == line_number ? replacement : line) << '\n';

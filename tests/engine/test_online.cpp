@@ -25,7 +25,7 @@ using test_support::robot;
 constexpr double kMotionRate = 1000.0;  // Hz: OnlineSettings' default, 1 ms per motion cycle
 constexpr double kFineRate = 5000.0;    // Hz: the largest sample rate solve_gait offers (SolveOptions::kRate)
 
-std::shared_ptr<const Solution> solved(double rate, GaitParameters gait = {}) {
+std::shared_ptr<const Solution> solved(double rate, const GaitParameters& gait = {}) {
   SolveOptions options;
   options.rate = rate;
   return std::make_shared<const Solution>(solve_gait(model(), robot().human, gait, options));

@@ -135,6 +135,7 @@ TEST(CachedBody, ConcurrentFirstRequestsOnThreadsShareOneComputation) {
         workers.emplace_back(std::move(job));
       });
   std::vector<std::thread> clients;
+  clients.reserve(kRequests);
   for (int i = 0; i < kRequests; ++i)
     clients.emplace_back([&] {
       cache.respond(
