@@ -23,7 +23,7 @@ namespace bopbop::study {
 
 namespace {
 
-// ---- One description of a figure: its table, and what is drawn from which columns ----
+// ---- One description of a figure: its table, and what is drawn from which columns ---------------
 
 struct Column {
   std::string name, unit, meaning;
@@ -76,7 +76,7 @@ struct Figure {
 
 constexpr double kDegrees = 180.0 / M_PI;
 
-// ---- The four figures ----
+// ---- The four figures ---------------------------------------------------------------------------
 
 Table pen_table(const std::vector<PenPath>& paths) {
   Table t{{{"step_period", "s", "step period T"},
@@ -219,7 +219,7 @@ Figure figure_7(const FigureStudy& study) {
   return f;
 }
 
-// ---- CSV ----
+// ---- CSV ----------------------------------------------------------------------------------------
 
 // 10 significant digits, far below the solver's tolerances. The scripts' filter values are
 // written the same way as the CSV's, so gnuplot reads both as the same double.
@@ -275,7 +275,7 @@ void write_zmp_csv(const ZmpSchedule& schedule, const std::string& dir) {
     out << number_text(s.until) << "," << number_text(s.x) << "," << number_text(s.y) << "\n";
 }
 
-// ---- gnuplot ----
+// ---- gnuplot ------------------------------------------------------------------------------------
 
 std::string gnuplot_quoted(const std::string& text) {
   std::string q = "\"";
@@ -359,7 +359,7 @@ void write_script(const Figure& f, const std::string& dir) {
   out << "  unset multiplot\n  set output\n}\n";
 }
 
-// ---- JSON for the web ----
+// ---- JSON for the web ---------------------------------------------------------------------------
 
 nlohmann::json series_json(const Figure& f, const Series& s) {
   const std::size_t x = f.table.index(s.x), y = f.table.index(s.y);
@@ -422,7 +422,7 @@ std::vector<Figure> paper_figures(const FigureStudy& study) {
   return {figure_4(study), figure_5(study), figure_6(study), figure_7(study)};
 }
 
-// ---- Running gnuplot ----
+// ---- Running gnuplot ----------------------------------------------------------------------------
 
 struct Running {
   pid_t pid;

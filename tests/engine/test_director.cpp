@@ -82,7 +82,7 @@ int link_index(const std::string& name) {
 
 }  // namespace
 
-// ------------------------------------------------------------------------ watches and rates
+// ---- watches and rates --------------------------------------------------------------------------
 
 TEST(Director, EachSimulatedSecondHoldsExactlyRateCyclesOfEveryModule) {
   const std::vector<DirectorRates> sets = {{60, 1000, 100},  {50, 400, 30}, {30, 240, 90},
@@ -131,7 +131,7 @@ TEST(Director, ATickAllocatesNothing) {
   EXPECT_EQ(test::malloc_count(), before);
 }
 
-// ---------------------------------------------------------------------------------- frames
+// ---- frames -------------------------------------------------------------------------------------
 
 TEST(Director, FramesHoldEverythingAViewerDraws) {
   Director d(robot(), reference_gait());
@@ -201,7 +201,7 @@ TEST(Director, TheSameCommandsGiveTheSameFrames) {
   }
 }
 
-// --------------------------------------------------------------------------------- mailbox
+// ---- mailbox ------------------------------------------------------------------------------------
 
 TEST(Director, UrgentCommandsOvertakeNormalOnes) {
   Director d(robot(), reference_gait());
@@ -275,7 +275,7 @@ TEST(Director, AFullMailboxRefusesMore) {
   EXPECT_THROW(d.post(make(Command::pause)), MailboxFull);
 }
 
-// ------------------------------------------------------------------- gaits, pushes, tipping
+// ---- gaits, pushes, tipping ---------------------------------------------------------------------
 
 TEST(Director, ANewGaitIsAnnouncedPendingAndTakenAtTheNextBoundary) {
   GaitParameters slower;
@@ -332,7 +332,7 @@ TEST(Director, ASmallPushIsRecovered) {
   EXPECT_FALSE(f.tipping);
 }
 
-// ------------------------------------------------------------------- pacing and the Producer
+// ---- pacing and the Producer --------------------------------------------------------------------
 
 TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
   DirectorRates rates;

@@ -43,7 +43,7 @@ constexpr double kHalfSole = 0.076;  // half the foot length, 0.152 H (Winter), 
 constexpr double kOtherToeOff = 0.138, kToeOff = 0.641;
 constexpr double kReferenceLength = 0.204, kReferencePeriod = 0.75;  // m, s: the paper's reference gait
 
-// ---- Forward kinematics (independent of the code under test) ------------------------------------------
+// ---- Forward kinematics (independent of the code under test) ------------------------------------
 // URDF: child frame = parent frame * R_y(q); absolute pitches add down the chain; a leg link hangs
 // along -z of its own frame; the sole centre is the ankle minus R_y(foot) ankle_from_sole.
 
@@ -98,7 +98,7 @@ Vec3 swing_sole_velocity(const LegGeometry& g, double scale, const Q6& q, const 
 
 Q6 swapped(const Q6& q) { return q.reverse(); }  // (sa, sk, sh, wh, wk, wa) -> the legs' roles exchanged
 
-// ---- Cases across the supported ranges ------------------------------------------------------------------
+// ---- Cases across the supported ranges ----------------------------------------------------------
 
 struct Case {
   double scale, length, period;
@@ -274,7 +274,7 @@ TEST_P(LegMotionCase, JointLimitsHold) {
 
 INSTANTIATE_TEST_SUITE_P(AcrossTheSupportedRanges, LegMotionCase, testing::ValuesIn(cases()), case_name);
 
-// ---- Human shape, against the data file read here ---------------------------------------------------------
+// ---- Human shape, against the data file read here -----------------------------------------------
 
 // Column `name` of the data file against the phase (0..1).
 struct Series {
@@ -369,7 +369,7 @@ TEST(LegMotionShape, ScaledBodyHasTheSameAngles) {
   }
 }
 
-// ---- Arguments and files -------------------------------------------------------------------------------------
+// ---- Arguments and files ------------------------------------------------------------------------
 
 void expect_invalid(double length, double period, const std::string& field) {
   try {

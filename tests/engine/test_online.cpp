@@ -110,7 +110,7 @@ double unstable_rate(const Solution& gait, std::size_t k) {
 
 }  // namespace
 
-// ---------------------------------------------------------------------- forward dynamics
+// ---- forward dynamics ---------------------------------------------------------------------------
 
 class BothSupports : public ::testing::TestWithParam<Side> {};
 
@@ -222,7 +222,7 @@ TEST(ForwardDynamics, PassiveMotionConservesEnergy) {
   EXPECT_LT(worst, 1e-6 * kinetic_seen);
 }
 
-// ------------------------------------------------------------------------------- nominal
+// ---- nominal ------------------------------------------------------------------------------------
 
 TEST(Nominal, InterpolatesTheSolvedStepPieceByPiece) {
   // A 1 kHz solution interpolated at the 5 kHz samples of the same gait, on the right segment
@@ -274,7 +274,7 @@ TEST(Nominal, RefusesWhatCannotBeWalked) {
   EXPECT_THROW(Nominal(nullptr), ParameterError);
 }
 
-// ----------------------------------------------------------------------------- open loop
+// ---- open loop ----------------------------------------------------------------------------------
 
 TEST(OpenLoop, ReproducesTheSolvedStepUntilItsInstabilityTakesOver) {
   // The solved torques alone, from the solved initial state. BopBop driven by torques alone is
@@ -319,7 +319,7 @@ TEST(OpenLoop, AMotionCycleAllocatesNothing) {
   EXPECT_EQ(m.step(), 4);
 }
 
-// ---------------------------------------------------------------------- tracking feedback
+// ---- tracking feedback --------------------------------------------------------------------------
 
 TEST(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
   MotionCoordinator m(model(), kGround, reference_gait());
@@ -366,7 +366,7 @@ TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
   EXPECT_NEAR(m.support_origin().z(), 0.0, 1e-6);
 }
 
-// ---------------------------------------------------------------------------------- pushes
+// ---- pushes -------------------------------------------------------------------------------------
 
 struct PushOutcome {
   bool fallen = false;
@@ -419,7 +419,7 @@ TEST(Push, ALargePushTipsItAndTheWalkStops) {
   }
 }
 
-// ----------------------------------------------------------------------- step boundaries
+// ---- step boundaries ----------------------------------------------------------------------------
 
 TEST(Boundaries, EveryLinkStaysPutWhenTheSupportChangesFeet) {
   MotionCoordinator m(model(), kGround, reference_gait());
@@ -541,7 +541,7 @@ TEST(Boundaries, ResetReturnsToTheStartOfTheCurrentGait) {
   EXPECT_EQ(m.support(), Side::right);
 }
 
-// ------------------------------------------------------------------------------- the world
+// ---- the world ----------------------------------------------------------------------------------
 
 TEST(World, FlatGroundMeasuresTheSoles) {
   const FlatGround ground(0.01);

@@ -78,7 +78,7 @@ const Model& rotated_bopbop() {
   return model;
 }
 
-// ------------------------------------------------------------------ the table, read here again
+// ---- the table, read here again -----------------------------------------------------------------
 
 // One CSV line split at commas outside double quotes.
 std::vector<std::string> csv_fields(const std::string& line) {
@@ -142,7 +142,7 @@ int link_index(const std::string& name, const Model& m = bopbop()) {
   return -1;
 }
 
-// ------------------------------------------------------------------------- the body itself
+// ---- the body itself ----------------------------------------------------------------------------
 
 TEST(urdfBody, TotalMassIsTheStatedMassAndTheTableSum) {
   const Model& m = bopbop();
@@ -287,7 +287,7 @@ TEST(urdfBody, LeftLegIsTheMirrorOfTheRight) {
   }
 }
 
-// ------------------------------------------------------------ the support-rooted trees
+// ---- the support-rooted trees -------------------------------------------------------------------
 
 using ActuatedQ = std::array<double, kActuated>;
 using TreeQ = std::array<double, kDof>;
@@ -471,7 +471,7 @@ TEST_P(UrdfSupportTree, BodyInertiasAreTheLinksMoved) {
 INSTANTIATE_TEST_SUITE_P(urdfBothFeet, UrdfSupportTree, ::testing::Values(Side::right, Side::left),
                          [](const auto& side) { return std::string(side_name(side.param)); });
 
-// ------------------------------------------------------------------------- bad URDFs
+// ---- bad URDFs ----------------------------------------------------------------------------------
 
 // The committed URDF with one edit, written to the test's own temporary file.
 class UrdfErrors : public ::testing::Test {
