@@ -4,6 +4,13 @@ target_link_libraries(bench_engine PRIVATE bopbop_study benchmark::benchmark bop
 target_compile_definitions(bench_engine PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_include_directories(bench_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
+# The largest push each controller recovers from, by phase (docs/online.md, "Balance"): a study
+# printed as a table, not a Google Benchmark.
+add_executable(push_recovery push_recovery.cpp)
+target_link_libraries(push_recovery PRIVATE bopbop_engine bopbop_warnings)
+target_compile_definitions(push_recovery PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(push_recovery PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
 # The online stage and the Director (engine only: no server code).
 add_executable(bench_online bench_online.cpp)
 target_link_libraries(bench_online PRIVATE bopbop_engine benchmark::benchmark bopbop_warnings)

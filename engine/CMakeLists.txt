@@ -15,9 +15,13 @@ add_library(bopbop_engine STATIC
   solution_io.cpp
   forward_dynamics.cpp
   nominal.cpp
+  balance.cpp
+  modules.cpp
+  fall.cpp
   motion_coordinator.cpp
   world.cpp
   director.cpp
+  gait_change.cpp
 )
 target_include_directories(bopbop_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bopbop_engine

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <iomanip>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -46,11 +47,17 @@ void check_command(const Command& c) {
       }
       return;
     }
-    case Command::set_gait: {
-      const Nominal walkable(c.gait);  // throws ParameterError("gait") for one that cannot be walked
-      (void)walkable;
+    case Command::set_gait:
+    case Command::restart:
+      if (c.plan.empty()) throw ParameterError("gait", "no gait given");
+      for (const auto& gait : c.plan) {
+        const Nominal walkable(gait);  // throws ParameterError("gait") for one that cannot be walked
+        (void)walkable;
+      }
       return;
-    }
+    case Command::snapshot:
+      if (!c.snapshot_of) throw ParameterError("snapshot", "a snapshot needs a promise to fulfil");
+      return;
     default: return;
   }
 }
@@ -92,37 +99,31 @@ class Mailbox {
 };
 
 struct Director::Impl {
-  Impl(const Robot& r, std::shared_ptr<const Solution> gait, DirectorRates rates_in)
-      : robot(r), rates(rates_in), motion(r.model, ground, std::move(gait), motion_settings(rates_in)) {
+  Impl(const Robot& r, std::shared_ptr<const Solution> gait, DirectorRates rates_in, Control control)
+      : robot(r), rates(rates_in), modules(r.model, ground, std::move(gait), rates_in, control) {
     frame.links.resize(robot.model.links.size());
     poses.resize(robot.model.links.size());
     publish();
   }
 
-  static OnlineSettings motion_settings(const DirectorRates& rates) {
-    check_range("display", rates.display, DirectorRates::kDisplay, "Hz");
-    check_range("motion", rates.motion, DirectorRates::kMotion, "Hz");
-    check_range("world", rates.world, DirectorRates::kWorld, "Hz");
-    OnlineSettings s;
-    s.rate = rates.motion;
-    return s;
-  }
+  MotionCoordinator& motion() { return modules.motion(); }
 
   void take_mail();
   void execute(const Command& c);
+  void count_solve(const Solution& gait);
+  void restart_watches();
   std::array<double, 2> run_modules();
-  void world_cycle();
   void draw();
   void publish();
 
   const Robot& robot;
   const DirectorRates rates;
   const FlatGround ground;
-  MotionCoordinator motion;
+  Modules modules;  // the Motion Coordinator and BopBop World, with their watches
   Mailbox mailbox;
 
-  // The three watches, as cycle counts since the start or the last reset: watch = cycles / rate.
-  long drawer_watch = 0, motion_watch = 0, world_watch = 0;
+  // The Drawer's watch, display periods since the start or the last reset: watch = cycles / rate.
+  long drawer_watch = 0;
   bool paused = false;
   double speed = 1.0;
   Frame frame;
@@ -148,91 +149,84 @@ void Director::Impl::execute(const Command& c) {
   ++producer.commands;
   switch (c.kind) {
     case Command::set_gait:
-      motion.set_gait(c.gait);  // taken at the next step boundary
-      ++producer.solves;
-      producer.last_solve_time = c.gait->summary.solve_time;
-      producer.mean_solve_time +=  // running mean
-          (producer.last_solve_time - producer.mean_solve_time) / static_cast<double>(producer.solves);
+      motion().set_gait(c.plan);  // taken at the next step boundary
+      count_solve(*c.plan.back());
       break;
+    case Command::restart:
+      motion().restart(c.plan.back());
+      count_solve(*c.plan.back());
+      restart_watches();
+      break;
+    case Command::snapshot: c.snapshot_of->set_value(Snapshot{modules, drawer_watch}); break;
     case Command::pause: paused = true; break;
     case Command::resume: paused = false; break;
     case Command::speed: speed = c.speed_factor; break;
-    case Command::push: motion.push(Vec3(c.force[0], c.force[1], c.force[2]), c.duration); break;
+    case Command::push: motion().push(Vec3(c.force[0], c.force[1], c.force[2]), c.duration); break;
     case Command::reset:
-      motion.reset();
-      drawer_watch = motion_watch = world_watch = 0;
-      frames = 0;
+      motion().reset();
+      restart_watches();
       break;
   }
 }
 
+void Director::Impl::count_solve(const Solution& gait) {
+  ++producer.solves;
+  producer.last_solve_time = gait.summary.solve_time;
+  producer.mean_solve_time +=  // running mean
+      (producer.last_solve_time - producer.mean_solve_time) / static_cast<double>(producer.solves);
+}
+
+void Director::Impl::restart_watches() {
+  drawer_watch = 0;
+  modules.restart_watches();
+  frames = 0;
+}
+
 // Paper 3.2: the Drawer's watch first, then the Motion Coordinator until its watch is at least
-// the Drawer's, then BopBop World likewise. Watches compare as cycles_m / rate_m >= cycles_d /
-// rate_d, cross-multiplied: exact in doubles for integer rates, so that each simulated second
-// holds exactly `rate` cycles of every module. Returns the steady-clock time of the motion's and
-// the world's cycles (s).
+// the Drawer's, then BopBop World likewise (modules.hpp). Returns the steady-clock time of the
+// motion's and the world's cycles (s).
 std::array<double, 2> Director::Impl::run_modules() {
   const double t0 = wall_seconds();
   if (!paused) ++drawer_watch;
-  const double drawer = static_cast<double>(drawer_watch);
-  while (static_cast<double>(motion_watch) * rates.display < drawer * rates.motion) {
-    motion.cycle();
-    ++motion_watch;
-    ++producer.motion.cycles;
-  }
+  producer.motion.cycles += modules.run_motion(drawer_watch);
   const double t1 = wall_seconds();
-  while (static_cast<double>(world_watch) * rates.display < drawer * rates.world) {
-    world_cycle();
-    ++world_watch;
-    ++producer.world.cycles;
-  }
+  producer.world.cycles += modules.run_world(drawer_watch);
   return {t1 - t0, wall_seconds() - t1};
-}
-
-// BopBop World's cycle: the ground under both soles. A swing foot deeper in the ground than
-// kStumbleDepth has struck it, and the walk stops there.
-void Director::Impl::world_cycle() {
-  if (motion.fallen()) return;
-  const Side support = motion.support();
-  const GroundContact contact =
-      ground_contact(ground, motion.sole_corners(support), motion.sole_corners(other(support)));
-  if (contact.swing_clearance >= -kStumbleDepth) return;
-  std::ostringstream why;
-  why << "the " << side_name(other(support)) << " foot struck the " << ground.name() << ", "
-      << -contact.swing_clearance * 1000.0 << " mm deep, at t = " << motion.time() << " s";
-  motion.stop(why.str());
 }
 
 // The Drawer's cycle: one frame of everything a viewer draws (api.md), no kinematics left to do.
 void Director::Impl::draw() {
-  motion.world_poses(poses);
+  motion().world_poses(poses);
   Frame& f = frame;
   f.index = frames++;
-  f.time = motion.time();
-  f.step = motion.step();
-  f.support = motion.support();
-  const VecA& q = motion.q();
-  const VecA& qd = motion.qd();
-  const VecA& P = motion.torque();
+  f.time = motion().time();
+  f.step = motion().step();
+  f.support = motion().support();
+  const VecA& q = motion().q();
+  const VecA& qd = motion().qd();
+  const VecA& P = motion().torque();
   f.power = 0.0;
   for (int j = 0; j < kActuated; ++j) {
     f.q[j] = q[j];
+    f.qd[j] = qd[j];
+    f.torque[j] = P[j];
     f.joint_power[j] = P[j] * qd[j];  // p_i = P_i q̇_i
     f.power += std::abs(f.joint_power[j]);
   }
   for (std::size_t l = 0; l < poses.size(); ++l) f.links[l] = link_pose_of(poses[l]);
-  f.zmp = array_of(motion.zmp_world());
-  f.com = array_of(motion.com_world());
+  f.zmp = array_of(motion().zmp_world());
+  f.com = array_of(motion().com_world());
   f.pen = array_of(poses[robot.model.pen_link] * robot.model.pen.translation());
-  f.tipping = motion.fallen();
+  f.walk = motion().walk_state();
+  f.tipping = motion().fallen();
   f.speed = speed;
   f.paused = paused;
 }
 
 void Director::Impl::publish() {
   producer.drawer.watch = static_cast<double>(drawer_watch) / rates.display;
-  producer.motion.watch = static_cast<double>(motion_watch) / rates.motion;
-  producer.world.watch = static_cast<double>(world_watch) / rates.world;
+  producer.motion.watch = static_cast<double>(modules.motion_watch()) / rates.motion;
+  producer.world.watch = static_cast<double>(modules.world_watch()) / rates.world;
   std::lock_guard<std::mutex> lock(shared_mutex);
   const long overruns = shared_stats.overruns;  // run() counts them there
   shared_stats = producer;
@@ -240,17 +234,22 @@ void Director::Impl::publish() {
   SimStatus& s = shared_status;
   s.paused = paused;
   s.speed = speed;
-  s.step = motion.step();
-  s.support = motion.support();
-  if (s.tipping != motion.fallen()) s.tipping_reason = motion.reason();  // copied only when it changes
-  s.tipping = motion.fallen();
-  s.time = motion.time();
-  if (s.gait != motion.gait()) s.gait = motion.gait();
-  s.next = motion.next_gait();
+  s.step = motion().step();
+  s.support = motion().support();
+  if (s.walk != motion().walk_state()) {  // copied only when it changes
+    s.fall = motion().fall();
+    s.tipping_reason = motion().reason();
+  }
+  s.walk = motion().walk_state();
+  s.tipping = motion().fallen();
+  s.time = motion().time();
+  if (s.gait != motion().gait()) s.gait = motion().gait();
+  s.next = motion().next_gait();
+  s.plan_steps = motion().plan_steps();
 }
 
-Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates)
-    : impl_(std::make_unique<Impl>(robot, std::move(gait), rates)) {}
+Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control)
+    : impl_(std::make_unique<Impl>(robot, std::move(gait), rates, control)) {}
 
 Director::~Director() = default;
 

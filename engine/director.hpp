@@ -5,27 +5,20 @@
 // Writer's commands arrive in a mailbox, urgent ones first; the Producer keeps statistics.
 // No networking here and no threads of its own: the server runs run() on a thread of its choice,
 // or a test calls tick() directly.
-#include "motion_coordinator.hpp"
+#include "modules.hpp"
 #include "offline_stage.hpp"
 #include "solution.hpp"
 
 #include <array>
 #include <atomic>
 #include <functional>
+#include <future>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace bopbop {
-
-/// The sampling rates of the Director's three modules (Hz), and the ranges it accepts for them.
-struct DirectorRates {
-  double display = 60.0;   // Hz, frames (the Drawer)
-  double motion = 1000.0;  // Hz, forward-dynamics steps (the Motion Coordinator)
-  double world = 100.0;    // Hz, BopBop World's cycle
-  static constexpr Range kDisplay{1.0, 1000.0}, kMotion = OnlineSettings::kRate, kWorld{1.0, 10000.0};  // Hz
-};
 
 /// The speed factors the Director paces its loop with (simulated time over wall time, no unit).
 constexpr Range kSpeedFactor{0.1, 4.0};
@@ -43,27 +36,40 @@ struct Frame {
   double time = 0.0;                          // s, simulation time
   long step = 0;                              // step index since the start
   Side support = Side::right;                 // support foot of the current step
-  JointValues q{};                            // rad, actuated order (kActuatedNames)
+  JointValues q{}, qd{};                      // rad, rad/s, actuated order (kActuatedNames)
+  JointValues torque{};                       // N m, applied, actuated order
   std::vector<LinkPose> links;                // one per Model::links entry, same order
   std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
   double power = 0.0;                         // W, required: sum |P_i q̇_i|
   JointValues joint_power{};                  // W, P_i q̇_i
-  bool tipping = false;                       // the ZMP left the sole (or the feet missed the ground): walking stopped
+  WalkState walk = WalkState::walking;        // walking, falling (turning over the sole's edge) or fallen
+  bool tipping = false;                       // the walk has stopped: walk is falling or fallen
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;
 };
 
-/// Commands of the mailbox (the Writer's texts). Pause and reset are urgent: they overtake the
-/// normal ones waiting in the mailbox. Director::post() checks the fields its kind uses.
+/// A copy of the walk taken between two ticks: the modules under their watches, and the Drawer's.
+struct Snapshot {
+  Modules modules;
+  long drawer_watch = 0;  // display periods since the start or the last reset
+};
+
+/// Commands of the mailbox (the Writer's texts). Pause, reset, restart and snapshot are urgent:
+/// they overtake the normal ones waiting in the mailbox. Director::post() checks the fields its kind uses.
 struct Command {
-  /// What the command does; set_gait, speed and push use the fields below.
-  enum Kind { set_gait, pause, resume, reset, speed, push } kind = pause;
-  std::shared_ptr<const Solution> gait;  // set_gait: an already solved gait (solve off the loop)
-  double speed_factor = 1.0;             // speed: 0.1 to 4 (no unit)
-  std::array<double, 3> force{};         // push: N, world frame, on the trunk's mass centre
-  double duration = 0.0;                 // push: s
-  /// True for pause and reset.
-  bool urgent() const { return kind == pause || kind == reset; }
+  /// What the command does:
+  ///   set_gait  walk `plan` from the next step boundary, one gait a step, the last for good;
+  ///   restart   back to the start, walking `plan`'s last gait (a gait given while the robot lies fallen);
+  ///   snapshot  a copy of the Motion Coordinator's state, for simulating ahead (`snapshot` is fulfilled);
+  ///   pause, resume, reset, speed (`speed_factor`), push (`force`, `duration`).
+  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push } kind = pause;
+  std::vector<std::shared_ptr<const Solution>> plan;    // set_gait, restart: solved gaits (solve off the loop)
+  double speed_factor = 1.0;                            // speed: 0.1 to 4 (no unit)
+  std::array<double, 3> force{};                        // push: N, world frame, on the trunk's mass centre
+  double duration = 0.0;                                // push: s
+  std::shared_ptr<std::promise<Snapshot>> snapshot_of;  // snapshot: fulfilled at the next tick
+  /// True for pause, reset, restart and snapshot.
+  bool urgent() const { return kind == pause || kind == reset || kind == restart || kind == snapshot; }
 };
 
 /// The Producer's figures for one module (the Drawer, the Motion Coordinator or BopBop World).
@@ -89,11 +95,14 @@ struct SimStatus {
   double speed = 1.0;                    // the speed factor in force (no unit)
   long step = 0;                         // step index since the start
   Side support = Side::right;            // support foot of the current step
-  bool tipping = false;                  // the walk has stopped
-  std::string tipping_reason;            // why the walk stopped (ZMP off the sole, foot struck the ground...)
+  WalkState walk = WalkState::walking;   // walking, falling or fallen
+  bool tipping = false;                  // the walk has stopped (falling or fallen)
+  std::string tipping_reason;            // why, in words ("" while walking): fall->message
+  std::optional<Fall> fall;              // how it fell, once it has
   double time = 0.0;                     // s, simulation time
   std::shared_ptr<const Solution> gait;  // the gait being walked
-  std::shared_ptr<const Solution> next;  // waiting for the next step boundary, if any
+  std::shared_ptr<const Solution> next;  // the gait a planned change ends with, if one waits
+  int plan_steps = 0;                    // steps until `next` is walked (0: none waits)
 };
 
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.
@@ -107,14 +116,17 @@ class Director {
   /// `robot` must outlive the Director.
   /// @throws ParameterError naming "display", "motion" or "world" when that rate is outside 1 to
   ///   1000 Hz, 200 to 20000 Hz or 1 to 10000 Hz, or "gait" for a gait it cannot walk (Nominal).
-  Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {});
+  /// `control` is where the Motion Coordinator's torques come from (the balance controller by default).
+  Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {},
+           Control control = Control::balance);
   ~Director();
 
   /// From any thread. Each tick takes every urgent command, then the oldest normal one (paper
   /// 3.2: "executes a command from the list of ready-to-execute commands").
   /// @throws ParameterError naming the field, before anything is posted: "speed" outside 0.1 to
   ///   4, "force" above kMaxPushForce (N, the force's norm), "duration" not in (0, kMaxPushDuration]
-  ///   s, "gait" for a set_gait whose gait cannot be walked (Nominal).
+  ///   s, "gait" for a set_gait or restart with no gait or one that cannot be walked (Nominal),
+  ///   "snapshot" for a snapshot with nothing to fulfil.
   /// @throws MailboxFull when the mailbox holds kMailboxCapacity commands.
   void post(Command command);
 

@@ -57,10 +57,7 @@ void own_shares(const SupportTree& tree, ForwardDynamicsData& d) {
 
 // A push is a wrench the robot does not have to supply: [C x f; f] comes off the body's need.
 void subtract_push(const ExternalForce& push, ForwardDynamicsData& d) {
-  if (push.body < 0) return;
-  Vec6 w;
-  w << d.kin.link[push.body].com.cross(push.force), push.force;
-  d.bias[push.body] -= w;
+  if (push.body >= 0) d.bias[push.body] -= external_wrench(d, push);
 }
 
 // Subtree sums, tips first (parent < child): composite_p += composite_j, bias_p += bias_j.
@@ -160,6 +157,21 @@ Vec6 floor_wrench(const ForwardDynamicsData& d, const VecN& qdd) {
   Vec6 w = d.bias[0];  // body 0 (the floor-roll body) carries the whole robot
   for (int j = support_ankle; j < kDof; ++j) w += d.column[j] * qdd[j];  // the pseudo-joints' q̈ is 0
   return w;
+}
+
+Vec6 external_wrench(const ForwardDynamicsData& d, const ExternalForce& push) {
+  Vec6 w = Vec6::Zero();
+  if (push.body >= 0) w << d.kin.link[push.body].com.cross(push.force), push.force;
+  return w;
+}
+
+VecA generalised_force(const SupportTree& tree, const ForwardDynamicsData& d, const ExternalForce& push) {
+  VecA tau = VecA::Zero();
+  if (push.body < 0) return tau;
+  const Vec6 w = external_wrench(d, push);
+  for (int k = push.body; k >= 0; k = tree.body[k].parent)
+    if (tree.body[k].actuated >= 0) tau[tree.body[k].actuated] = d.axis[k].dot(w);
+  return tau;
 }
 
 bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P, const ExternalForce& push,

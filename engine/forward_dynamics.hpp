@@ -71,6 +71,14 @@ bool held_foot_accelerations(const SupportTree& tree, const VecA& P, const Forwa
 /// (what the pseudo-joints' rows of equation 1 hold, in full). Throws nothing.
 Vec6 floor_wrench(const ForwardDynamicsData& d, const VecN& qdd);
 
+/// The wrench of `push` about the support frame's origin, [C x f; f] (N m, N), C the pushed body's
+/// mass centre in `d`'s state; zero for no push.
+Vec6 external_wrench(const ForwardDynamicsData& d, const ExternalForce& push);
+/// Its generalised forces, J^T [C x f; f] (N m, actuated order): s_k . w for each actuated joint k
+/// that carries the pushed body; zero for no push. With held_foot_dynamics for no push, this is how
+/// a push the controller does not model enters the plant: H_aa q̈ = P - h + J^T w.
+VecA generalised_force(const SupportTree& tree, const ForwardDynamicsData& d, const ExternalForce& push);
+
 /// All three (d.floor_wrench filled): q̈ (dim kDof, tree order, rad/s^2) from the actuated
 /// torques P (N m) at (q, q̇). Returns false as the first two do; throws nothing.
 bool forward_dynamics(const SupportTree& tree, const VecN& q, const VecN& qd, const VecA& P, const ExternalForce& push,

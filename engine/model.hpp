@@ -20,6 +20,10 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 /// A rigid transform, translation in m: the pose of a frame in another.
 using Pose = Eigen::Isometry3d;
+/// A 2-vector: a waist (pitch, roll) quantity, or a point (x, y) on the floor (m).
+using Vec2 = Eigen::Vector2d;
+/// A 2 x 2 matrix on waist (pitch, roll) quantities.
+using Mat2 = Eigen::Matrix2d;
 
 /// Gravity's magnitude (m/s^2); it acts along world -z.
 constexpr double kGravity = 9.81;

@@ -21,6 +21,8 @@ double h0(double s) { return 1.0 - s * s * s * (10.0 - s * (15.0 - 6.0 * s)); }
 double h0_rate(double s) { return -30.0 * s * s * (1.0 - s) * (1.0 - s); }
 double h1(double s) { return s - s * s * s * (6.0 - s * (8.0 - 3.0 * s)); }
 double h1_rate(double s) { return 1.0 - s * s * (18.0 - s * (32.0 - 15.0 * s)); }
+double h0_acceleration(double s) { return -60.0 * s * (1.0 - s) * (1.0 - 2.0 * s); }
+double h1_acceleration(double s) { return -12.0 * s * (1.0 - s) * (3.0 - 5.0 * s); }
 
 // The tree's q and q̇: the held foot's locked angles, rate 0, and the actuated joints.
 void tree_vectors(const SupportTree& tree, const VecA& q, const VecA& qd, const Vec2& floor, VecN& qt, VecN& qdt) {
@@ -34,13 +36,16 @@ void tree_vectors(const SupportTree& tree, const VecA& q, const VecA& qd, const 
   }
 }
 
-std::string at_time(double t) {
-  std::ostringstream out;
-  out << " at t = " << t << " s";
-  return out.str();
-}
-
 }  // namespace
+
+const char* walk_state_name(WalkState state) {
+  switch (state) {
+    case WalkState::walking: return "walking";
+    case WalkState::falling: return "falling";
+    case WalkState::fallen: return "fallen";
+  }
+  return "";
+}
 
 MotionCoordinator::MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
                                      OnlineSettings settings)
@@ -86,14 +91,20 @@ void MotionCoordinator::start(std::shared_ptr<const Nominal> gait) {
   blend_ = Blend{};
   push_force_.setZero();
   push_end_ = -kInfinity;
-  fallen_ = false;
-  reason_.clear();
+  sensing_ = BalanceSensing{};
+  plan_.clear();
+  walk_ = WalkState::walking;
+  fall_.reset();
+  topple_.reset();
   boundary_.time = -1.0;
   sample();
 }
 
-void MotionCoordinator::set_gait(std::shared_ptr<const Solution> gait) {
-  next_ = std::make_shared<const Nominal>(std::move(gait));
+void MotionCoordinator::set_gait(const std::vector<std::shared_ptr<const Solution>>& plan) {
+  if (plan.empty()) throw ParameterError("gait", "a gait change needs at least one gait");
+  std::deque<std::shared_ptr<const Nominal>> nominals;
+  for (const auto& gait : plan) nominals.push_back(std::make_shared<const Nominal>(gait));
+  plan_ = std::move(nominals);
 }
 
 void MotionCoordinator::push(const Vec3& force, double duration) {
@@ -104,21 +115,62 @@ void MotionCoordinator::push(const Vec3& force, double duration) {
 
 void MotionCoordinator::reset() { start(std::shared_ptr<const Nominal>(gait_)); }
 
-void MotionCoordinator::stop(const std::string& reason) {
-  if (!fallen_) fall(reason);
+void MotionCoordinator::restart(std::shared_ptr<const Solution> gait) {
+  start(std::make_shared<const Nominal>(std::move(gait)));
 }
 
-void MotionCoordinator::fall(const std::string& reason) {
-  fallen_ = true;
-  reason_ = reason;
+void MotionCoordinator::stop(Fall::Cause cause, const std::string& what) {
+  if (!fallen()) end_walk(cause, what);
+}
+
+void MotionCoordinator::end_walk(Fall::Cause cause, const std::string& what) {
+  fall_over(other_fall(cause, support_, what, com_over_sole(), model_.sole, sole_corners(support_), time_));
+}
+
+const std::string& MotionCoordinator::reason() const {
+  static const std::string kWalking;
+  return fall_ ? fall_->message : kWalking;
+}
+
+// The walk ends: the robot, rigid from now on, turns over the sole's edge (fall.hpp).
+void MotionCoordinator::fall_over(const Fall& fall) {
+  fall_ = fall;
+  walk_ = WalkState::falling;
+  std::vector<Pose> poses;
+  world_poses(poses);
+  if (!q_.allFinite() || !qd_.allFinite()) {  // nothing to turn: it stops where it was
+    walk_ = WalkState::fallen;
+    return;
+  }
+  const Vec2 towards = fall.cause == Fall::Cause::zmp_left_sole ? zmp_ : com_over_sole();
+  topple_.emplace(model_, world_, poses, edge_towards(sole_corners(support_), support_, towards, model_.sole),
+                  support_);
+  qd_.setZero();  // the joints lock
+  qdd_.setZero();
+  torque_.setZero();
+  feedback_.setZero();
+}
+
+// Falling: 1 / rate of the turn over the edge; the time stops once the robot lies still.
+void MotionCoordinator::topple_cycle() {
+  if (walk_ == WalkState::fallen) return;
+  if (!topple_->advance(1.0 / settings_.rate)) walk_ = WalkState::fallen;
+  ++cycles_;
+  time_ = static_cast<double>(cycles_) / settings_.rate;
+}
+
+Vec2 MotionCoordinator::com_over_sole() const {
+  const Vec3 c = com_world() - origin_;
+  return {c.x(), c.y()};
 }
 
 // One cycle of 1 / rate, cut where the feed-forward or the tree changes: at a ZMP breakpoint (the
 // torques jump), at the step boundary (the support foot changes) and at the end of a push.
 void MotionCoordinator::cycle() {
+  if (fallen()) return topple_cycle();
   const double t_end = static_cast<double>(cycles_ + 1) / settings_.rate;  // k h, never accumulated
   double t = time_;
-  while (!fallen_ && t < t_end) {
+  while (!fallen() && t < t_end) {
     const double step_end = step_start_ + gait_->period();
     const double segment_end =
         segment_ + 1 < gait_->segments() ? step_start_ + gait_->segment_end(segment_) : kInfinity;
@@ -131,20 +183,20 @@ void MotionCoordinator::cycle() {
       ++segment_;
       sample_fresh_ = false;
     }
-    if (!fallen_ && std::abs(stop - step_end) < kTimeEpsilon) step_boundary(stop);
+    if (!fallen() && std::abs(stop - step_end) < kTimeEpsilon) step_boundary(stop);
   }
   ++cycles_;
   time_ = t_end;
-  if (!fallen_) sample();
+  if (!fallen()) sample();
 }
 
 // Classical fourth-order Runge-Kutta on [q; q̇] over one piece where the feed-forward is smooth
 // (stages at t, t + dt/2, t + dt; the last on this piece's side of a breakpoint).
 void MotionCoordinator::substep(double t, double dt, bool pushed) {
-  VecA a1, a2, a3, a4, torque, fb;
+  VecA a1, a2, a3, a4, torque;
   NominalPoint ref;
   const auto f = [&](const VecA& q, const VecA& qd, VecA& qdd) {
-    return evaluate(ref, pushed, q, qd, stage_, qdd, torque, fb, nullptr);
+    return evaluate(ref, pushed, q, qd, stage_, qdd, torque, nullptr, nullptr);
   };
   bool ok = true;
   if (sample_fresh_) {
@@ -163,32 +215,52 @@ void MotionCoordinator::substep(double t, double dt, bool pushed) {
   ok = ok && f(q4, qd4, a4);
   sample_fresh_ = false;
   if (!ok) {
-    fall("the motion became non-finite" + at_time(step_start_ + t));
+    time_ = step_start_ + t;
+    end_walk(Fall::Cause::non_finite, "its motion became non-finite");
     return;
   }
   q_ += dt / 6.0 * (qd_ + 2.0 * qd2 + 2.0 * qd3 + qd4);
   qd_ += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
 }
 
-// q̈ for the reference `ref` (the nominal at the stage's time): torques P = P_ff + P_fb, then
-// H_aa q̈ = P - h with the foot held; the floor's wrench too when asked.
+// q̈ for the reference `ref` (the nominal at the stage's time): the controller's torques on its
+// model (which knows no push), then the plant, H_aa q̈ = P - h + J^T w_push with the foot held;
+// the floor's wrench (less the push's: the floor supplies the rest) and the controller's ZMP when asked.
 bool MotionCoordinator::evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd,
-                                 ForwardDynamicsData& d, VecA& qdd, VecA& torque, VecA& fb, Vec6* floor) const {
+                                 ForwardDynamicsData& d, VecA& qdd, VecA& torque, Vec6* floor,
+                                 Vec2* commanded_zmp) const {
   const SupportTree& tr = tree();
   VecN qt, qdt, qdd_tree;
   tree_vectors(tr, q, qd, floor_, qt, qdt);
-  ExternalForce push;
-  if (pushed) push = {tr.dof_of[waist_roll], push_force_};  // the trunk: the body waist roll moves
-  if (!held_foot_dynamics(tr, qt, qdt, push, d)) return false;
-  fb.setZero();
-  if (settings_.feedback) {
-    const double w = omega_, zeta = settings_.gains.damping;
-    fb = d.H_aa * (w * w * (ref.q - q) + 2.0 * zeta * w * (ref.qd - qd));  // P_fb = H_aa (w^2 e + 2 zeta w ė)
-  }
-  torque = ref.torque + fb;
-  if (!held_foot_accelerations(tr, torque, d, qdd_tree)) return false;
+  if (!held_foot_dynamics(tr, qt, qdt, ExternalForce{}, d)) return false;
+  if (!control_torques(ref, q, qd, d, torque, commanded_zmp)) return false;
+  const ExternalForce push = pushed ? ExternalForce{tr.dof_of[waist_roll], push_force_} : ExternalForce{};  // the trunk
+  if (!held_foot_accelerations(tr, torque + generalised_force(tr, d, push), d, qdd_tree)) return false;
   qdd = actuated(tr, qdd_tree);
-  if (floor) *floor = bopbop::floor_wrench(d, qdd_tree);
+  if (floor) *floor = bopbop::floor_wrench(d, qdd_tree) - external_wrench(d, push);
+  return true;
+}
+
+// The torques of settings_.control at the state of `d`.
+bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, const VecA& qd,
+                                        const ForwardDynamicsData& d, VecA& torque, Vec2* commanded_zmp) const {
+  switch (settings_.control) {
+    case Control::open_loop: torque = ref.torque; break;
+    case Control::tracking: {
+      const double w = omega_, zeta = settings_.gains.damping;
+      torque = ref.torque +
+               d.H_aa * (w * w * (ref.q - q) + 2.0 * zeta * w * (ref.qd - qd));  // P_ff + H_aa (w^2 e + 2 zeta w ė)
+      break;
+    }
+    case Control::balance: {
+      BalanceCommand command;
+      if (!balance_command(tree(), d, model_.sole, ref, q, qd, sensing_, settings_.balance, command)) return false;
+      torque = command.torque;
+      if (commanded_zmp) *commanded_zmp = command.zmp;
+      break;
+    }
+  }
+  if (commanded_zmp && settings_.control != Control::balance) *commanded_zmp = ref.zmp;
   return true;
 }
 
@@ -201,6 +273,7 @@ void MotionCoordinator::reference_at(double t, int segment, NominalPoint& out) c
     const double D = blend_.duration, s = t / D;
     out.q += h0(s) * blend_.dq + D * h1(s) * blend_.dv;
     out.qd += h0_rate(s) / D * blend_.dq + h1_rate(s) * blend_.dv;
+    out.qdd += h0_acceleration(s) / (D * D) * blend_.dq + h1_acceleration(s) / D * blend_.dv;
   }
 }
 
@@ -217,25 +290,36 @@ void MotionCoordinator::sample() {
   NominalPoint ref;
   reference_at(step_time(), segment_, ref);
   if (!q_.allFinite() || !qd_.allFinite() ||
-      !evaluate(ref, pushed, q_, qd_, current_, qdd_, torque_, feedback_, &floor_wrench_)) {
-    fall("the motion became non-finite" + at_time(time_));
+      !evaluate(ref, pushed, q_, qd_, current_, qdd_, torque_, &floor_wrench_, &commanded_zmp_)) {
+    end_walk(Fall::Cause::non_finite, "its motion became non-finite");
     return;
   }
+  if (settings_.control == Control::balance) {
+    // The controller reads the sole: what it sensed against what it meant is a disturbance it
+    // does not model (a push). It corrects for it from this sample on, so the ZMP that counts is
+    // the one of the corrected torques; the one before held for less than a motion cycle, in
+    // which the foot could rock on its edge by a negligible angle (docs/online.md, "Balance").
+    sensing_.zmp_offset += zmp_from_floor_wrench(floor_wrench_) - commanded_zmp_;
+    if (!evaluate(ref, pushed, q_, qd_, current_, qdd_, torque_, &floor_wrench_, &commanded_zmp_))
+      return end_walk(Fall::Cause::non_finite, "its motion became non-finite");
+  }
   sample_fresh_ = true;
+  feedback_ = torque_ - ref.torque;
   zmp_ = zmp_from_floor_wrench(floor_wrench_);
   const double fz = floor_wrench_[5];
-  const bool lifts = !(fz > 0.0), off_sole = !model_.sole.contains(zmp_.x(), zmp_.y());
-  const bool trunk_down = std::abs(q_[waist_pitch]) >= kFallen || std::abs(q_[waist_roll]) >= kFallen;
-  if (!lifts && !off_sole && !trunk_down) return;
-  std::ostringstream why;  // only when it falls: a sample allocates nothing otherwise
-  if (lifts)
-    why << "the support foot lifts off: the floor would have to pull it down with " << -fz << " N";
-  else if (off_sole)
-    why << "the ZMP left the " << side_name(support_) << " sole: (" << zmp_.x() << ", " << zmp_.y()
-        << ") m from its centre, outside +-" << 0.5 * model_.sole.length << " by +-" << 0.5 * model_.sole.width << " m";
-  else
-    why << "the trunk falls over (waist pitch " << q_[waist_pitch] << ", roll " << q_[waist_roll] << " rad)";
-  fall(why.str() + at_time(time_));
+  if (!(fz > 0.0)) {
+    std::ostringstream what;  // only when it falls: a sample allocates nothing otherwise
+    what << "the " << side_name(support_)
+         << " foot lifted off the floor (the floor would have had to pull it down with " << -fz << " N)";
+    return end_walk(Fall::Cause::foot_lifted, what.str());
+  }
+  if (!model_.sole.contains(zmp_.x(), zmp_.y()))
+    return fall_over(zmp_fall(support_, zmp_, model_.sole, sole_corners(support_), time_));
+  if (std::abs(q_[waist_pitch]) >= kFallen || std::abs(q_[waist_roll]) >= kFallen) {
+    std::ostringstream what;
+    what << "its trunk fell over (waist pitch " << q_[waist_pitch] << " rad, roll " << q_[waist_roll] << " rad)";
+    end_walk(Fall::Cause::trunk_over, what.str());
+  }
 }
 
 // Support changes feet: the swing foot is held where it landed (its sole centre becomes the
@@ -251,17 +335,21 @@ void MotionCoordinator::step_boundary(double t) {
   const Vec2 next_floor(std::atan2(R(2, 1), R(1, 1)), std::atan2(R(0, 2), R(0, 0)));
   const double height = next_origin.z() - world_.ground_height(next_origin.x(), next_origin.y());
   if (std::abs(height) > kLandingHeight || next_floor.cwiseAbs().maxCoeff() > kLandingTilt) {
-    std::ostringstream why;
-    why << "the " << side_name(next_support) << " foot lands " << height * 1000.0 << " mm above the ground, tilted "
-        << next_floor[0] << " rad in roll and " << next_floor[1] << " rad in pitch";
-    fall(why.str() + at_time(t));
-    return;
+    std::ostringstream what;
+    what << "the " << side_name(next_support) << " foot landed " << height * 1000.0 << " mm above the ground, tilted "
+         << next_floor[0] << " rad in roll and " << next_floor[1] << " rad in pitch";
+    time_ = t;
+    return end_walk(Fall::Cause::bad_landing, what.str());
   }
   record(kin, boundary_.before);
 
   NominalPoint old_end, new_start;
   reference_at(gait_->period(), gait_->segments() - 1, old_end);
-  if (next_) gait_ = std::move(next_);
+  if (!plan_.empty()) {
+    gait_ = std::move(plan_.front());
+    plan_.pop_front();
+  }
+
   support_ = next_support;
   floor_ = next_floor;
   origin_ = next_origin;
@@ -298,12 +386,14 @@ void MotionCoordinator::kinematics(TreeKinematics& kin) const {
 }
 
 void MotionCoordinator::world_poses(std::vector<Pose>& out) const {
+  if (topple_) return topple_->poses(out);
   TreeKinematics kin;
   kinematics(kin);
   record(kin, out);
 }
 
 Vec3 MotionCoordinator::com_world() const {
+  if (topple_) return topple_->com();
   TreeKinematics kin;
   kinematics(kin);
   Vec3 com = Vec3::Zero();

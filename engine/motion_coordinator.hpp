@@ -2,38 +2,57 @@
 // The paper's second stage (abstract; section 3.4): the torques solved off-line "are passed to the
 // dynamics simulation module, which generates online the joint angular positions and velocities".
 // This is that module, the Motion Coordinator's work: forward dynamics H q̈ = P - h with the support
-// foot held (forward_dynamics.hpp), driven by the solved torques plus a tracking feedback, integrated
-// at the motion rate, step after step, on the ground of BopBop World (docs/online.md).
+// foot held (forward_dynamics.hpp), the torques from the balance controller (balance.hpp) on the
+// solved gait's reference, integrated at the motion rate, step after step, on the ground of BopBop
+// World, until the walk ends in a fall (fall.hpp) (docs/online.md).
 //
 // Joint vectors here are in the actuated order (model.hpp): they name physical joints, so the state
 // needs no change at a step boundary; what changes is the tree (the other foot is held) and the
 // nominal, which for a left-support step is the solved right-support step mirrored (legs swapped,
 // waist roll negated: W = diag(+1, -1) on (pitch, roll)).
+#include "balance.hpp"
+#include "fall.hpp"
 #include "nominal.hpp"
 #include "world.hpp"
 #include "zmp.hpp"
 
+#include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace bopbop {
-/// The tracking feedback: P_fb = H_aa(q) (w^2 e + 2 zeta w ė), e = q_ref - q. The inertia weighting
-/// gives every joint error the same closed loop, ë + 2 zeta w ė + w^2 e = 0 near the nominal,
-/// whatever the joint's inertia; on the nominal e = ė = 0 and the correction is exactly zero.
+
+/// The joint-space tracking feedback (Control::tracking): P = P_ff + H_aa(q) (w^2 e + 2 zeta w ė),
+/// e = q_ref - q. The inertia weighting gives every joint error the same closed loop,
+/// ë + 2 zeta w ė + w^2 e = 0 near the nominal, whatever the joint's inertia.
 struct TrackingGains {
   double frequency = 10.0;  // Hz, w = 2 pi frequency
   double damping = 1.0;     // zeta: critically damped
 };
 
+/// Where the torques come from.
+enum class Control {
+  open_loop,  // the solved torques alone (unstable: docs/online.md, "Open loop")
+  tracking,   // the solved torques and the joint-space tracking feedback
+  balance,    // the balance controller (balance.hpp): legs tracked, waist keeping the ZMP
+};
+
 /// How the Motion Coordinator integrates and what it feeds back.
 struct OnlineSettings {
   double rate = 1000.0;  // Hz: motion steps per simulated second (fixed-step RK4, h = 1 / rate)
-  bool feedback = true;  // false: open loop, the solved torques alone
-  TrackingGains gains;
+  Control control = Control::balance;
+  TrackingGains gains;                           // Control::tracking
+  BalanceGains balance;                          // Control::balance
   static constexpr Range kRate{200.0, 20000.0};  // Hz, accepted rates
 };
+
+/// Whether the robot walks, is falling (Topple, fall.hpp), or lies where it fell.
+enum class WalkState { walking, falling, fallen };
+/// "walking", "falling", "fallen".
+const char* walk_state_name(WalkState state);
 
 /// Limits of a push on the trunk (the Director refuses others): the force's norm (N)...
 constexpr double kMaxPushForce = 1000.0;  // N
@@ -63,21 +82,25 @@ class MotionCoordinator {
                     OnlineSettings settings = {});
 
   /// One motion cycle: 1 / rate of simulated time (sub-stepped at ZMP breakpoints, the step
-  /// boundary and the end of a push), then the sample: torques, ZMP, and the tipping checks.
-  /// After a fall the time still advances and the robot stays where it fell. Throws nothing of
-  /// its own: a failure is a fall, with its reason().
+  /// boundary and the end of a push), then the sample: torques, ZMP, and the checks that end the
+  /// walk. Falling, the cycle turns the robot about the sole's edge instead; lying, it does nothing
+  /// (the time stops). Throws nothing of its own: a failure is a fall, with its fall().
   void cycle();
 
-  /// Walks `gait` from the next step boundary on.
-  /// @throws ParameterError naming "gait" for a gait Nominal refuses (nothing changes then).
-  void set_gait(std::shared_ptr<const Solution> gait);
+  /// Walks the gaits of `plan` one step each from the next step boundary on, then the last one
+  /// for good (a planned gait change: gait_change.hpp). A plan given while another waits replaces it.
+  /// @throws ParameterError naming "gait" for a gait Nominal refuses, or an empty plan (nothing changes then).
+  void set_gait(const std::vector<std::shared_ptr<const Solution>>& plan);
   /// Pushes the trunk's mass centre with `force` (N, world frame) for `duration` (s) from now;
   /// unchecked here (the Director checks the limits). Throws nothing.
   void push(const Vec3& force, double duration);
-  /// Back to the start of the current gait, at the origin, time 0.
+  /// Back to the start of the current gait, at the origin, time 0 (a waiting plan is dropped).
   void reset();
-  /// The walk ends with `reason` (BopBop World: a stumble); no-op after a fall.
-  void stop(const std::string& reason);
+  /// Back to the start, at the origin, time 0, walking `gait` from its solved initial state.
+  /// @throws ParameterError naming "gait" for a gait Nominal refuses (nothing changes then).
+  void restart(std::shared_ptr<const Solution> gait);
+  /// The walk ends (BopBop World: a stumble) for `cause`, `what` saying it in words; no-op after a fall.
+  void stop(Fall::Cause cause, const std::string& what);
 
   /// Motion cycles since the start (or the last reset).
   long cycles() const { return cycles_; }
@@ -89,14 +112,19 @@ class MotionCoordinator {
   long step() const { return step_; }
   /// The current support foot.
   Side support() const { return support_; }
-  /// True once the walk has stopped.
-  bool fallen() const { return fallen_; }
-  /// Why it fell ("" while walking).
-  const std::string& reason() const { return reason_; }
+  /// True once the walk has stopped (falling or fallen).
+  bool fallen() const { return walk_ != WalkState::walking; }
+  WalkState walk_state() const { return walk_; }
+  /// How it fell, once it has.
+  const std::optional<Fall>& fall() const { return fall_; }
+  /// Why it fell, in words ("" while walking).
+  const std::string& reason() const;
   /// The gait being walked.
   const std::shared_ptr<const Solution>& gait() const { return gait_->solution(); }
-  /// The gait waiting for the next step boundary, or null.
-  std::shared_ptr<const Solution> next_gait() const { return next_ ? next_->solution() : nullptr; }
+  /// The gait a waiting plan ends with, or null.
+  std::shared_ptr<const Solution> next_gait() const { return plan_.empty() ? nullptr : plan_.back()->solution(); }
+  /// Steps left until the plan's last gait is walked (0 with no plan).
+  int plan_steps() const { return static_cast<int>(plan_.size()); }
   /// The settings given at construction.
   const OnlineSettings& settings() const { return settings_; }
 
@@ -106,12 +134,14 @@ class MotionCoordinator {
   const VecA& qd() const { return qd_; }
   /// The applied torques (N m), actuated order.
   const VecA& torque() const { return torque_; }
-  /// Their feedback part (N m), actuated order.
+  /// What the torques add to the solved ones (N m), actuated order: the feedback's part.
   const VecA& feedback() const { return feedback_; }
+  /// Where the balance controller meant the ZMP to be at the last sample (support-foot frame, m).
+  const Vec2& commanded_zmp() const { return commanded_zmp_; }
   /// The ZMP from the floor's wrench, support-foot frame (m).
   Vec2 zmp() const { return zmp_; }
-  /// The ZMP in the world frame (m), on the support sole's plane.
-  Vec3 zmp_world() const { return origin_ + Vec3(zmp_.x(), zmp_.y(), 0.0); }
+  /// The ZMP in the world frame (m), on the support sole's plane; falling, the edge it turns on.
+  Vec3 zmp_world() const { return topple_ ? topple_->pivot() : Vec3(origin_ + Vec3(zmp_.x(), zmp_.y(), 0.0)); }
   /// What the floor exerts on the robot, [n_O (N m); f (N)] in the support-foot frame.
   const Vec6& floor_wrench() const { return floor_wrench_; }
   /// The whole robot's centre of mass, world frame (m).
@@ -123,7 +153,8 @@ class MotionCoordinator {
   /// What the feedback tracks now (rad, rad/s, N m; actuated order).
   NominalPoint reference() const;
 
-  /// World pose (m) of every Model link, in Model::links order (out resized once).
+  /// World pose (m) of every Model link, in Model::links order (out resized once); falling, as
+  /// the robot turns over the edge.
   void world_poses(std::vector<Pose>& out) const;
   /// The four bottom corners of foot `foot`'s sole, world frame (m).
   SoleCorners sole_corners(Side foot) const;
@@ -146,11 +177,16 @@ class MotionCoordinator {
   void start(std::shared_ptr<const Nominal> gait);
   void substep(double t0, double dt, bool pushed);
   bool evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd, ForwardDynamicsData& d, VecA& qdd,
-                VecA& torque, VecA& fb, Vec6* floor) const;
+                VecA& torque, Vec6* floor, Vec2* commanded_zmp) const;
+  bool control_torques(const NominalPoint& ref, const VecA& q, const VecA& qd, const ForwardDynamicsData& d,
+                       VecA& torque, Vec2* commanded_zmp) const;
   void reference_at(double t, int segment, NominalPoint& out) const;
   void sample();
   void step_boundary(double t);
-  void fall(const std::string& reason);
+  void fall_over(const Fall& fall);
+  void end_walk(Fall::Cause cause, const std::string& what);  // a fall of that cause, from the current state
+  void topple_cycle();
+  Vec2 com_over_sole() const;                  // the centre of mass seen from the support sole's centre (m)
   void kinematics(TreeKinematics& kin) const;  // link frames of the current state
   Pose world_pose(const TreeKinematics& kin, Side support, int link) const;
   void record(const TreeKinematics& kin, std::vector<Pose>& out) const;
@@ -163,7 +199,8 @@ class MotionCoordinator {
   std::array<Vec3, 2> sole_centre_;              // in each foot's link frame, by side
   double ankle_compensation_;                    // support-ankle reference change per rad of held-foot pitch
 
-  std::shared_ptr<const Nominal> gait_, next_;
+  std::shared_ptr<const Nominal> gait_;
+  std::deque<std::shared_ptr<const Nominal>> plan_;  // one per step from the next boundary
   long cycles_ = 0;
   double time_ = 0.0, step_start_ = 0.0;
   long step_ = 0;
@@ -175,12 +212,14 @@ class MotionCoordinator {
   Blend blend_;
   Vec3 push_force_ = Vec3::Zero();
   double push_end_ = -std::numeric_limits<double>::infinity();
-  bool fallen_ = false;
-  std::string reason_;
+  BalanceSensing sensing_;  // the balance controller's ZMP correction, from the last sample
+  WalkState walk_ = WalkState::walking;
+  std::optional<Fall> fall_;
+  std::optional<Topple> topple_;
 
   VecA qdd_, torque_, feedback_;
   Vec6 floor_wrench_ = Vec6::Zero();
-  Vec2 zmp_ = Vec2::Zero();
+  Vec2 zmp_ = Vec2::Zero(), commanded_zmp_ = Vec2::Zero();
   bool sample_fresh_ = false;  // qdd_ is k1 of the next RK4 step
   ForwardDynamicsData stage_, current_;
   Boundary boundary_;

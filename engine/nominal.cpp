@@ -27,8 +27,8 @@ Nominal::Nominal(std::shared_ptr<const Solution> solution) : solution_(std::move
   const std::size_t n = x.size();
   if (sol.support != Side::right)
     throw ParameterError("gait", "the solved step must have the right foot as support (the left one is its mirror)");
-  if (n < 2 || x.q.size() != n || x.qd.size() != n || x.torque.size() != n)
-    throw ParameterError("gait", "the gait has no samples of q, q̇ and torque");
+  if (n < 2 || x.q.size() != n || x.qd.size() != n || x.qdd.size() != n || x.torque.size() != n)
+    throw ParameterError("gait", "the gait has no samples of q, q̇, q̈ and torque");
   period_ = sol.gait.step_period;
   if (x.t.front() != 0.0 || std::abs(x.t.back() - period_) > 1e-9 * period_)
     throw ParameterError("gait", "the gait's samples must span its step, 0 to T");
@@ -72,15 +72,19 @@ void Nominal::at(double t, int segment, Side support, NominalPoint& out) const {
   }
   out.q.setZero();
   out.qd.setZero();
+  out.qdd.setZero();
   out.torque.setZero();
   for (int j = 0; j < m; ++j) {
     out.q += w[j] * to_vec(x.q[s0 + j]);
     out.qd += w[j] * to_vec(x.qd[s0 + j]);
+    out.qdd += w[j] * to_vec(x.qdd[s0 + j]);
     out.torque += w[j] * to_vec(x.torque[s0 + j]);
   }
+  out.zmp = zmp_point(solution_->gait.zmp_schedule[static_cast<std::size_t>(segment)], support).head<2>();
   if (support == Side::left) {
     out.q = mirrored(out.q);
     out.qd = mirrored(out.qd);
+    out.qdd = mirrored(out.qdd);
     out.torque = mirrored(out.torque);
   }
 }

@@ -3,6 +3,7 @@
 // the nominal angles, rates and torques of a step at any instant, mirrored for a left-support step.
 #include "forward_dynamics.hpp"
 #include "solution.hpp"
+#include "zmp.hpp"
 
 #include <array>
 #include <memory>
@@ -14,9 +15,11 @@ VecA mirrored(const VecA& v);
 /// The same 8 values (actuated order) as an Eigen vector.
 VecA to_vec(const JointValues& v);
 
-/// The nominal motion of a solved step at any time t in [0, T]: angles, rates and torques.
+/// The nominal motion of a solved step at any time t in [0, T]: angles, rates, accelerations and
+/// torques, and the ZMP the schedule puts on the support sole then.
 struct NominalPoint {
-  VecA q, qd, torque;  // rad, rad/s, N m; actuated order
+  VecA q, qd, qdd, torque;  // rad, rad/s, rad/s^2, N m; actuated order
+  Vec2 zmp = Vec2::Zero();  // m, support-foot frame (the schedule's y mirrored for the left foot)
 };
 
 /// A solved gait read as functions of time. The samples are smooth between ZMP breakpoints and the

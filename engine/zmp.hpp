@@ -7,11 +7,6 @@
 
 namespace bopbop {
 
-/// A 2-vector: a waist (pitch, roll) quantity, or a point (x, y) on the floor (m).
-using Vec2 = Eigen::Vector2d;
-/// A 2 x 2 matrix on waist (pitch, roll) quantities.
-using Mat2 = Eigen::Matrix2d;
-
 /// The compensating joints q_x (the waist), as tree dofs, in the order of every 2-vector.
 constexpr std::array<int, 2> kCompensating = {tree_waist_pitch, tree_waist_roll};
 

@@ -77,8 +77,11 @@ std::string FrameWriter::state(const Frame& f) const {
   json.raw(",\"support_foot\":\"").raw(side_name(f.support)).raw("\"");
   json.raw(",\"paused\":").boolean(f.paused);
   json.raw(",\"speed\":").number(f.speed);
+  json.raw(",\"walk\":\"").raw(walk_state_name(f.walk)).raw("\"");
   json.raw(",\"tipping\":").boolean(f.tipping);
   json.raw(",\"q\":").by_name(joint_keys_, f.q);
+  json.raw(",\"qd\":").by_name(joint_keys_, f.qd);
+  json.raw(",\"torque\":").by_name(joint_keys_, f.torque);
   json.raw(",\"links\":{");
   for (std::size_t i = 0; i < f.links.size() && i < link_keys_.size(); ++i) {
     if (i) json.raw(",");

@@ -1,6 +1,8 @@
 // GET and PUT /api/gait: the live gait.
+#include "request_fields.hpp"
 #include "resources.hpp"
 
+#include "engine/gait_change.hpp"
 #include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -9,14 +11,68 @@ namespace bopbop::api {
 
 namespace {
 
-// The gait the next change builds on: the one waiting for the step boundary, else the walked one.
+using nlohmann::json;
+
+// The gait the next change builds on: the one a waiting change ends with, else the walked one.
 std::shared_ptr<const Solution> latest_gait(const ApiContext& context) {
   const SimStatus status = context.live.status();
   return status.next ? status.next : status.gait;
 }
 
+void announce(ApiContext& context, const json& message) { context.broadcast.send_event(message.dump()); }
+
 void announce_error(ApiContext& context, const std::string& code, const std::string& message) {
-  context.broadcast.send_event(nlohmann::json{{"type", "error"}, {"code", code}, {"message", message}}.dump());
+  announce(context, {{"type", "error"}, {"code", code}, {"message", message}});
+}
+
+// `?from=reset`: start the new gait from a reset rather than change to it while walking.
+bool from_reset(const ApiRequest& request) {
+  bool reset = false;
+  for (const auto& [key, value] : query_of(request.query, {"from"})) {
+    if (value != "reset")
+      throw invalid("from", "from must be reset (start the new gait from a reset), got '" + value + "'");
+    reset = true;
+  }
+  return reset;
+}
+
+// The solved gait walked from the start, now: the robot had fallen, or the client asked for it.
+ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Solution>& solved, const std::string& why) {
+  Command command;
+  command.kind = Command::restart;
+  command.plan = {solved};
+  context.live.post(command);
+  json body = solved_gait_json(*solved);
+  body["status"] = "walking";
+  body["applies"] = "now, from the start: " + why;
+  return http::json_response(200, body);
+}
+
+// The solved gait planned as a change from the walk as it is, tried ahead, then posted; refused
+// with the reason (and nothing changed) when walking it ahead makes the robot fall.
+ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>& solved) {
+  const GaitChange change = plan_gait_change(context.robot, context.live.snapshot(), solved);
+  if (!change.walkable) {
+    const std::string message =
+        "this change cannot be walked from the walk as it is: " + change.reason +
+        ". The walk goes on with its gait; PUT /api/gait?from=reset starts the new gait from a reset";
+    announce_error(context, "transition_refused", message);
+    throw ApiError(409, "transition_refused", message);
+  }
+  Command command;
+  command.kind = Command::set_gait;
+  command.plan = change.plan;
+  context.live.post(command);
+  json body = solved_gait_json(*solved);
+  body["status"] = "pending";
+  body["steps"] = change.plan.size();
+  body["applies"] = change.plan.size() == 1 ? std::string("at the next step boundary")
+                                            : "over the next " + std::to_string(change.plan.size()) +
+                                                  " steps, through gaits solved on the way";
+  json message = body;
+  message["type"] = "gait";
+  announce(context, message);
+  return http::json_response(200, body);
 }
 
 }  // namespace
@@ -24,36 +80,29 @@ void announce_error(ApiContext& context, const std::string& code, const std::str
 void get_gait(ApiContext& context, Call& call) { call.respond(raw_json(*context.live.gait_body())); }
 
 // Partial bodies keep the fields of the latest gait accepted; the solve runs on a worker and only a
-// solved gait reaches the Director, so a refused one leaves the walk untouched.
+// solved gait whose change was walked ahead reaches the Director, so a refused one leaves the walk
+// untouched. A fallen robot, or ?from=reset, starts the new gait from a reset.
 void put_gait(ApiContext& context, Call& call) {
+  const bool reset = from_reset(call.request);
   const std::shared_ptr<const Solution> latest = latest_gait(context);
   const GaitParameters gait = gait_from_json(http::json_body(call.request, true), latest->gait);
   validate(gait, context.robot.model.sole);
-  context.workers.solve(call.request, call.respond, [&context, gait, latest] {
-    Solution solution;
+  context.workers.solve(call.request, call.respond, [&context, gait, latest, reset] {
+    std::shared_ptr<const Solution> solved;
     try {
-      solution = context.workers.solve_warm(gait, *latest);
+      solved = std::make_shared<const Solution>(context.workers.solve_warm(gait, *latest));
     } catch (const InfeasibleGait& e) {
       announce_error(context, "infeasible", std::string("PUT /api/gait refused: ") + e.what());
       throw;
     }
-    auto solved = std::make_shared<const Solution>(std::move(solution));
-    Command command;
-    command.kind = Command::set_gait;
-    command.gait = solved;
     try {
-      context.live.post(command);
+      if (reset) return restart_with(context, solved, "as asked (from=reset)");
+      if (context.live.status().tipping) return restart_with(context, solved, "BopBop had fallen");
+      return change_to(context, solved);
     } catch (const ParameterError& e) {
       // Solved, but not walkable live (say a ZMP segment shorter than a sample): the request was well-formed.
       throw ApiError(422, "infeasible", std::string("the solved gait cannot be walked live: ") + e.what());
     }
-    nlohmann::json body = solved_gait_json(*solved);
-    body["status"] = "pending";
-    body["applies"] = "at the next step boundary";
-    nlohmann::json message = body;
-    message["type"] = "gait";
-    context.broadcast.send_event(message.dump());
-    return http::json_response(200, body);
   });
 }
 

@@ -8,6 +8,12 @@
 
 namespace bopbop::api {
 
+nlohmann::json fall_json(const Fall& f) {
+  return {{"cause", cause_name(f.cause)}, {"foot", side_name(f.foot)}, {"edge", f.edge},
+          {"direction", f.direction},     {"beyond", f.beyond},        {"time", f.time},
+          {"message", f.message}};
+}
+
 nlohmann::json solved_gait_json(const Solution& solution) {
   return {{"gait", gait_to_json(solution.gait)},
           {"summary", summary_to_json(solution.summary)},
@@ -40,6 +46,11 @@ void LiveSimulation::stop() {
 
 void LiveSimulation::on_frame(const Frame& frame) {
   if (frame.step != last_step_) announce_if_taken(frame);
+  if (frame.walk != last_walk_) {
+    if (last_walk_ == WalkState::walking) announce_fall();
+    last_walk_ = frame.walk;
+  }
+  reset_when_unwatched(frame);
   // No client, no serialisation: the loop's cost does not depend on whether anyone watches.
   if (broadcast_.has_clients()) broadcast_.send_state(writer_.state(frame));
 }
@@ -54,17 +65,65 @@ void LiveSimulation::announce_if_taken(const Frame& frame) {
   message["type"] = "gait";
   message["status"] = "walking";
   message["step"] = frame.step;
+  message["steps_left"] = status.plan_steps;  // 0: the change has arrived; more: a gait on the way
   broadcast_.send_event(message.dump());
+}
+
+void LiveSimulation::announce_fall() {
+  const SimStatus status = director_.status();
+  if (!status.fall) return;
+  nlohmann::json message = fall_json(*status.fall);
+  message["type"] = "fall";
+  broadcast_.send_event(message.dump());
+}
+
+// A fallen walk nobody watches resets itself after kAutoReset, so that the next visitor finds
+// BopBop walking. The count starts when the walk has fallen and no client is connected.
+void LiveSimulation::reset_when_unwatched(const Frame& frame) {
+  using Clock = std::chrono::steady_clock;
+  if (frame.walk == WalkState::walking || broadcast_.has_clients()) {
+    unwatched_since_ = 0;
+    return;
+  }
+  const Clock::rep now = Clock::now().time_since_epoch().count();
+  if (unwatched_since_ == 0) unwatched_since_ = now;
+  if (Clock::duration(now - unwatched_since_) < kAutoReset) return;
+  unwatched_since_ = 0;
+  Command reset;
+  reset.kind = Command::reset;
+  director_.post(reset);
+}
+
+std::optional<double> LiveSimulation::auto_reset_in() const {
+  using Clock = std::chrono::steady_clock;
+  const Clock::rep since = unwatched_since_.load();
+  if (since == 0) return std::nullopt;
+  const Clock::duration left = kAutoReset - Clock::duration(Clock::now().time_since_epoch().count() - since);
+  return std::max(0.0, std::chrono::duration<double>(left).count());
+}
+
+Snapshot LiveSimulation::snapshot() {
+  Command command;
+  command.kind = Command::snapshot;
+  command.snapshot_of = std::make_shared<std::promise<Snapshot>>();
+  std::future<Snapshot> future = command.snapshot_of->get_future();
+  director_.post(command);
+  if (future.wait_for(std::chrono::seconds(1)) != std::future_status::ready)
+    throw std::runtime_error("the live loop did not take a snapshot within a second");
+  return future.get();
 }
 
 std::shared_ptr<const std::string> LiveSimulation::gait_body() const {
   const SimStatus status = director_.status();
   std::lock_guard<std::mutex> lock(cache_mutex_);
-  if (cached_body_ && status.gait == cached_gait_ && status.next == cached_next_) return cached_body_;
+  if (cached_body_ && status.gait == cached_gait_ && status.next == cached_next_ && status.plan_steps == cached_steps_)
+    return cached_body_;
   nlohmann::json body = solved_gait_json(*status.gait);
   body["pending"] = status.next ? solved_gait_json(*status.next) : nlohmann::json(nullptr);
+  if (status.next) body["pending"]["steps"] = status.plan_steps;
   cached_gait_ = status.gait;
   cached_next_ = status.next;
+  cached_steps_ = status.plan_steps;
   cached_body_ = std::make_shared<const std::string>(body.dump());
   return cached_body_;
 }

@@ -9,8 +9,10 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -35,13 +37,25 @@ class LiveSimulation {
   ProducerStats stats() const { return director_.stats(); }
   const DirectorRates& rates() const { return director_.rates(); }
 
+  /// A copy of the walk, taken by the loop between two ticks (a planned gait change tries itself
+  /// ahead on it). @throws std::runtime_error when the loop does not answer within a second.
+  Snapshot snapshot();
+
   /// The body of GET /api/gait, serialised once per change of the walked or pending gait:
   /// that endpoint is the one scripts poll.
   std::shared_ptr<const std::string> gait_body() const;
 
+  /// Seconds until a fallen walk that no client watches resets itself (kAutoReset after the last
+  /// client left or the fall, whichever is later); none while it walks or someone watches.
+  std::optional<double> auto_reset_in() const;
+  /// How long a fallen walk waits with no client before it resets itself.
+  static constexpr std::chrono::seconds kAutoReset{10};
+
  private:
   void on_frame(const Frame& frame);
   void announce_if_taken(const Frame& frame);
+  void announce_fall();
+  void reset_when_unwatched(const Frame& frame);
 
   http::Broadcast& broadcast_;
   Director director_;
@@ -49,15 +63,21 @@ class LiveSimulation {
   std::atomic<bool> stop_{false};
   std::thread loop_;
 
-  long last_step_ = 0;                      // loop thread only
-  std::shared_ptr<const Solution> walked_;  // loop thread only: the gait last announced as walked
+  long last_step_ = 0;                        // loop thread only
+  std::shared_ptr<const Solution> walked_;    // loop thread only: the gait last announced as walked
+  WalkState last_walk_ = WalkState::walking;  // loop thread only
+  // Since when a fallen walk has had no client (steady clock's count; 0: not counting).
+  std::atomic<std::chrono::steady_clock::rep> unwatched_since_{0};
 
   mutable std::mutex cache_mutex_;
   mutable std::shared_ptr<const Solution> cached_gait_, cached_next_;
+  mutable int cached_steps_ = 0;
   mutable std::shared_ptr<const std::string> cached_body_;
 };
 
 /// The JSON of a gait with its summary: {"gait": ..., "summary": ..., "support_foot": ...}.
 nlohmann::json solved_gait_json(const Solution& solution);
+/// The JSON of a fall (docs/api.md, GET /api/sim): cause, foot, edge, direction, beyond (m), time (s), message.
+nlohmann::json fall_json(const Fall& fall);
 
 }  // namespace bopbop::api

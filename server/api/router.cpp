@@ -51,8 +51,10 @@ Router::Router(ApiContext& context) : context_(context) {
       {"GET", "/api/gait", get_gait,
        "The live gait with its summary, and the one waiting for the next step boundary", "", "LiveGait", 200, {}},
       {"PUT", "/api/gait", put_gait,
-       "Set the live gait (partial bodies keep the other fields); solved first, taken at the next step boundary",
-       "GaitParameters", "SolvedGait", 200, {400, 413, 415, 422, 429}},
+       "Set the live gait (partial bodies keep the other fields): solved, planned through gaits solved on the way "
+       "and walked ahead first, then taken at the next step boundary; 409 when it would fall (?from=reset starts "
+       "it from a reset; so does a fallen robot)",
+       "GaitParameters", "SolvedGait", 200, {400, 409, 413, 415, 422, 429}},
       {"POST", "/api/solve", post_solve,
        "Solve a gait (stateless); Accept: text/csv for CSV; ?rate=HZ (10 to 5000, default 250)",
        "GaitParameters", "Solution", 200, {400, 413, 415, 422, 429}, false},

@@ -12,16 +12,20 @@ namespace {
 
 using nlohmann::json;
 
-json sim_json(const SimStatus& s) {
+json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
   return {{"state", s.paused ? "paused" : "running"},
           {"paused", s.paused},
           {"speed", s.speed},
           {"time", s.time},
           {"step", s.step},
           {"support_foot", side_name(s.support)},
+          {"walk", walk_state_name(s.walk)},
           {"tipping", s.tipping},
           {"tipping_reason", s.tipping_reason},
-          {"gait_pending", s.next != nullptr}};
+          {"fall", s.fall ? fall_json(*s.fall) : json(nullptr)},
+          {"auto_reset_in", auto_reset_in ? json(*auto_reset_in) : json(nullptr)},
+          {"gait_pending", s.next != nullptr},
+          {"pending_steps", s.plan_steps}};
 }
 
 // 202: the command is in the Director's mailbox and applies at its next display tick.
@@ -32,7 +36,7 @@ ApiResponse accepted(const json& command) {
 }  // namespace
 
 void get_sim(ApiContext& context, Call& call) {
-  call.respond(http::json_response(200, sim_json(context.live.status())));
+  call.respond(http::json_response(200, sim_json(context.live.status(), context.live.auto_reset_in())));
 }
 
 void put_sim(ApiContext& context, Call& call) {

@@ -190,7 +190,7 @@ TEST(Director, TheSameCommandsGiveTheSameFrames) {
       if (k == 60) d->post(speed(2.0));
       if (k == 90) {
         Command c = make(Command::set_gait);
-        c.gait = other;
+        c.plan = {other};
         d->post(c);
       }
       if (k == 250) d->post(make(Command::pause));
@@ -284,7 +284,7 @@ TEST(Director, ANewGaitIsAnnouncedPendingAndTakenAtTheNextBoundary) {
   Director d(robot(), reference_gait());
   for (int k = 0; k < 10; ++k) d.tick();
   Command c = make(Command::set_gait);
-  c.gait = next;
+  c.plan = {next};
   d.post(c);
   Frame previous = d.tick();
   EXPECT_EQ(d.status().next, next);

@@ -59,7 +59,7 @@ double pose_difference(const std::vector<Pose>& a, const std::vector<Pose>& b) {
 OnlineSettings open_loop(double rate) {
   OnlineSettings s;
   s.rate = rate;
-  s.feedback = false;
+  s.control = Control::open_loop;
   return s;
 }
 
@@ -321,9 +321,19 @@ TEST(OpenLoop, AMotionCycleAllocatesNothing) {
 
 // ---- tracking feedback --------------------------------------------------------------------------
 
-TEST(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
-  MotionCoordinator m(model(), kGround, reference_gait());
-  EXPECT_EQ(max_abs(m.feedback()), 0.0);  // the solved initial state is the nominal: e = ė = 0
+// Each closed loop adds nothing to the solved torques on the solved step: the tracking feedback
+// exactly nothing (e = ė = 0), the balance controller (P = H_aa q̈ + h_a from the composite
+// bodies) the rounding by which its H and h differ from the Newton-Euler torques of the solve.
+class Feedback : public ::testing::TestWithParam<Control> {};
+INSTANTIATE_TEST_SUITE_P(Controls, Feedback, ::testing::Values(Control::tracking, Control::balance),
+                         [](const auto& info) { return info.param == Control::tracking ? "tracking" : "balance"; });
+
+TEST_P(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
+  OnlineSettings settings;
+  settings.control = GetParam();
+  MotionCoordinator m(model(), kGround, reference_gait(), settings);
+  constexpr double kRounding = 1e-10;  // N m: composite-body H, h against Newton-Euler (ForwardDynamics tests)
+  EXPECT_LE(max_abs(m.feedback()), GetParam() == Control::tracking ? 0.0 : kRounding);
   EXPECT_GT(max_abs(m.torque()), 1.0);
   double worst = 0.0;
   constexpr int kOneStep = 750;  // motion cycles: the reference step's 0.75 s at 1 kHz
@@ -338,8 +348,10 @@ TEST(Feedback, IsZeroOnTheNominalAndSmallNearIt) {
   EXPECT_GT(max_abs(m.feedback()), 0.5);
 }
 
-TEST(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
-  MotionCoordinator m(model(), kGround, reference_gait());
+TEST_P(Feedback, KeepsTheWalkOnTheGaitOverAHundredSteps) {
+  OnlineSettings settings;
+  settings.control = GetParam();
+  MotionCoordinator m(model(), kGround, reference_gait(), settings);
   const GaitParameters& gait = reference_gait()->gait;
   const Samples& x = reference_gait()->samples;
   double worst = 0.0, zmp_off = 0.0;
@@ -400,22 +412,32 @@ TEST(Push, ASmallPushOnTheTrunkIsRecovered) {
   }
 }
 
+// Impulses well past the largest the balance controller recovers from at any phase (3 N s
+// sideways, 8 N s fore-aft: docs/online.md, "Balance"): forward, and to the robot's right while
+// it stands on its left foot, for 0.3 s.
 TEST(Push, ALargePushTipsItAndTheWalkStops) {
-  for (const Vec3& f : {Vec3(60.0, 0.0, 0.0), Vec3(0.0, -40.0, 0.0)}) {  // N, for 0.2 s
+  for (const auto& [force, direction] : {std::pair{Vec3(60.0, 0.0, 0.0), "forwards"},          // N: 18 N s
+                                         std::pair{Vec3(0.0, -40.0, 0.0), "to its right"}}) {  // N: 12 N s
     MotionCoordinator m(model(), kGround, reference_gait());
     while (m.time() < 1.0 - 1e-9) m.cycle();  // as push_at_one_second
-    m.push(f, 0.2);
-    while (!m.fallen() && m.time() < 1.2) m.cycle();  // it falls while pushed
-    ASSERT_TRUE(m.fallen()) << f.transpose();
-    EXPECT_NE(m.reason().find("ZMP left the left sole"), std::string::npos) << m.reason();
-    EXPECT_FALSE(model().sole.contains(m.zmp().x(), m.zmp().y()));
+    m.push(force, 0.3);
+    while (!m.fallen() && m.time() < 2.0) m.cycle();
+    ASSERT_TRUE(m.fallen()) << force.transpose();
+    ASSERT_TRUE(m.fall().has_value());
+    EXPECT_EQ(m.fall()->direction, direction) << m.reason();  // the way it was pushed
+    EXPECT_EQ(m.fall()->foot, Side::left);
+    EXPECT_NE(m.reason().find(std::string("BopBop fell ") + direction), std::string::npos) << m.reason();
+    // Then it is seen falling, rigid: the joints keep their angles, no step is taken, and once it
+    // lies still the time stops.
     const VecA q = m.q();
-    const double t = m.time();
     const long step = m.step();
-    for (int k = 0; k < 100; ++k) m.cycle();  // 0.1 s at 1 kHz
-    EXPECT_EQ(max_abs(m.q() - q), 0.0);       // no walking on
+    while (m.walk_state() == WalkState::falling && m.time() < 10.0) m.cycle();
+    EXPECT_EQ(m.walk_state(), WalkState::fallen);
+    EXPECT_EQ(max_abs(m.q() - q), 0.0);
     EXPECT_EQ(m.step(), step);
-    EXPECT_NEAR(m.time(), t + 0.1, 1e-9);  // while the time goes on
+    const double t = m.time();
+    for (int k = 0; k < 100; ++k) m.cycle();
+    EXPECT_EQ(m.time(), t);
   }
 }
 
@@ -463,31 +485,32 @@ TEST(Boundaries, ANewGaitIsTakenAtTheBoundaryWithoutAJump) {
   MotionCoordinator m(model(), kGround, reference_gait());
   while (m.step() < 3 && !m.fallen()) m.cycle();  // into step 3; the new gait from the boundary into step 4
   ASSERT_FALSE(m.fallen()) << m.reason();
-  m.set_gait(next);
+  m.set_gait({next});
   EXPECT_EQ(m.gait(), reference_gait());  // pending until the next boundary
   EXPECT_EQ(m.next_gait(), next);
   std::vector<Pose> previous, now;
   m.world_poses(previous);
-  double step_max = 0.0, boundary_moved = 0.0, feedback_jump = 0.0;
-  VecA feedback = m.feedback();
+  double step_max = 0.0, boundary_moved = 0.0, reference_jump = 0.0;
+  VecA reference = m.reference().q;
   const double origin_before = m.support_origin().x();
   while (m.step() < 4 && !m.fallen()) {
     m.cycle();
     m.world_poses(now);
     if (m.step() == 4) {  // the cycle that crossed the boundary
       boundary_moved = pose_difference(previous, now);
-      feedback_jump = max_abs(m.feedback() - feedback);
+      reference_jump = max_abs(m.reference().q - reference);
     } else {
       step_max = std::max(step_max, pose_difference(previous, now));
     }
     previous = now;
-    feedback = m.feedback();
+    reference = m.reference().q;
   }
   EXPECT_EQ(m.gait(), next);
   EXPECT_EQ(m.next_gait(), nullptr);
   EXPECT_LT(pose_difference(m.last_boundary().before, m.last_boundary().after), 1e-12);
   EXPECT_LE(boundary_moved, step_max);
-  EXPECT_LT(feedback_jump, 0.5);  // N m: the reference starts where the old one ended
+  // rad: the reference starts where the old one ended; one cycle moves it by its rate times 1 ms.
+  EXPECT_LT(reference_jump, 0.01);
   // The blend step (4) lands the swing foot at the new length, and the walk settles on the new
   // gait by step 7.
   double after = 0.0;

@@ -43,16 +43,18 @@ class Stream(ServerTestCase):
         self.assertGreater(rate, 48)  # 60 Hz within 20 %: the machine may be busy with other tests
         self.assertLess(rate, 72)
         frame = frames[-1][1]
-        for key in ("time", "step", "support_foot", "q", "links", "zmp", "com", "pen", "power", "joint_power",
-                    "tipping"):
+        for key in ("time", "step", "support_foot", "q", "qd", "torque", "links", "zmp", "com", "pen", "power",
+                    "joint_power", "walk", "tipping"):
             self.assertIn(key, frame)
+        self.assertEqual(frame["walk"], "walking")
+        self.assertEqual(set(frame["torque"]), set(hello["joints"]))
         self.assertEqual(set(frame["links"]), set(hello["links"]))
         self.assertEqual(len(frame["links"]["trunk"]["orientation"]), 4)
         self.assertEqual(set(frame["q"]), set(hello["joints"]))
         times = [f["time"] for _, f in frames]
         self.assertTrue(all(b > a for a, b in zip(times, times[1:])), "simulation time must advance frame by frame")
 
-    def test_put_gait_is_taken_at_the_next_step_boundary(self):
+    def test_put_gait_is_taken_over_the_next_steps_through_gaits_on_the_way(self):
         _, gait = self.server.json("GET", "/api/gait")
         old_period = gait["gait"]["step_period"]
         new_period = 0.6 if abs(old_period - 0.6) > 0.05 else 0.9
@@ -76,19 +78,26 @@ class Stream(ServerTestCase):
             ws.close()
         durations = step_durations(before + after)
         tick = 1 / 60
-        # The step walking when the change arrived finishes with the old period ...
+        steps = body["steps"]  # the gaits on the way, one a step, then the new one
+        self.assertGreaterEqual(steps, 1)
+        # The step walking when the change was accepted finishes with the old period ...
         self.assertAlmostEqual(durations[step_at_put], old_period, delta=2 * tick)
-        # ... and from the next boundary (one later at most, if the PUT met a boundary) the new one.
-        later = [k for k in durations if k > step_at_put + 1]
-        self.assertTrue(later, durations)
-        for k in later:
+        # ... then (from the next boundary, or one later if the PUT met a boundary) each step is
+        # shorter than the one before, down to the new period, which every later step keeps.
+        changing = [k for k in sorted(durations) if k > step_at_put + 1]
+        self.assertTrue(changing, durations)
+        for a, b in zip(changing, changing[1:]):
+            self.assertLessEqual(durations[b], durations[a] + 2 * tick, msg=str(durations))
+        arrived = [k for k in changing if k > step_at_put + 1 + steps]
+        self.assertTrue(arrived, "%s (%d steps)" % (durations, steps))
+        for k in arrived:
             self.assertAlmostEqual(durations[k], new_period, delta=2 * tick, msg=str(durations))
         statuses = [m["status"] for m in announced]
         self.assertIn("pending", statuses)
         self.assertIn("walking", statuses)
-        walking = next(m for m in announced if m["status"] == "walking")
+        walking = next(m for m in announced if m["status"] == "walking" and m["steps_left"] == 0)
         self.assertAlmostEqual(walking["gait"]["step_period"], new_period)
-        self.assertIn(walking["step"], (step_at_put + 1, step_at_put + 2))
+        self.assertIn(walking["step"], (step_at_put + steps, step_at_put + steps + 1))
 
     def test_sweep_progress_and_errors_are_announced(self):
         ws = self.server.websocket()

@@ -269,7 +269,7 @@ describe('BopBop in the browser', () => {
     await page.locator('#push').click();
     const banner = page.locator('#tipping');
     await until(() => banner.isVisible(), { timeout: 10000, message: 'the tipping banner' });
-    await until(async () => /ZMP left the (right|left) sole/.test(await banner.textContent()), { message: 'the reason' });
+    await until(async () => /BopBop fell (forwards|backwards|to its left|to its right)/.test(await banner.textContent()), { message: 'the reason' });
     await screenshot(page, 'tipping');
     await page.locator('#sim-reset').click();
     await until(async () => !(await banner.isVisible()), { message: 'the walk to restart' });
