@@ -214,9 +214,13 @@ void Director::Impl::draw() {
   const VecA& q = motion.q();
   const VecA& qd = motion.qd();
   const VecA& P = motion.torque();
+  const VecA& qdd = motion.qdd();
   f.power = 0.0;
   for (int j = 0; j < kActuated; ++j) {
     f.q[j] = q[j];
+    f.qd[j] = qd[j];
+    f.qdd[j] = qdd[j];
+    f.torque[j] = P[j];
     f.joint_power[j] = P[j] * qd[j];  // p_i = P_i q̇_i
     f.power += std::abs(f.joint_power[j]);
   }
@@ -224,6 +228,7 @@ void Director::Impl::draw() {
   f.zmp = array_of(motion.zmp_world());
   f.com = array_of(motion.com_world());
   f.pen = array_of(poses[robot.model.pen_link] * robot.model.pen.translation());
+  f.push = array_of(motion.push_force());
   f.tipping = motion.fallen();
   f.speed = speed;
   f.paused = paused;

@@ -48,6 +48,8 @@ struct Frame {
   std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
   double power = 0.0;                         // W, required: sum |P_i q̇_i|
   JointValues joint_power{};                  // W, P_i q̇_i
+  JointValues qd{}, qdd{}, torque{};          // rad/s, rad/s^2, N m: rates, accelerations, torques P_i
+  std::array<double, 3> push{};               // N, world: the push acting on the trunk now, zero when none
   bool tipping = false;                       // the ZMP left the sole (or the feet missed the ground): walking stopped
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;

@@ -106,6 +106,10 @@ class MotionCoordinator {
   const VecA& qd() const { return qd_; }
   /// The applied torques (N m), actuated order.
   const VecA& torque() const { return torque_; }
+  /// The joint accelerations of the last sample (rad/s^2), actuated order.
+  const VecA& qdd() const { return qdd_; }
+  /// The push acting on the trunk's mass centre now (N, world frame); zero when none.
+  Vec3 push_force() const { return push_end_ > time_ ? push_force_ : Vec3::Zero(); }
   /// Their feedback part (N m), actuated order.
   const VecA& feedback() const { return feedback_; }
   /// The ZMP from the floor's wrench, support-foot frame (m).
