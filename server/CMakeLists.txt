@@ -8,7 +8,8 @@ find_package(Boost 1.74 REQUIRED)
 # only by the listener and the session files.
 add_library(bopbop_http STATIC
   http/message.cpp http/static_files.cpp http/access_control.cpp http/access_log.cpp http/cached_body.cpp
-  http/site.cpp http/broadcast.cpp http/listener.cpp http/http_session.cpp http/websocket_session.cpp
+  http/site.cpp http/broadcast.cpp http/channel_hub.cpp http/stream_loop.cpp http/listener.cpp http/http_session.cpp
+  http/websocket_session.cpp
   http/asio_src.cpp)
 target_include_directories(bopbop_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_http PUBLIC nlohmann_json::nlohmann_json Boost::headers Threads::Threads
@@ -27,7 +28,8 @@ add_library(bopbop_api STATIC
   api/router.cpp api/request_fields.cpp api/error_answers.cpp api/workers.cpp api/openapi.cpp
   api/gait_resource.cpp api/sim_resource.cpp api/solve_resource.cpp api/sweeps_resource.cpp
   api/presets_resource.cpp api/figures_resource.cpp api/stats_resource.cpp api/model_resource.cpp
-  api/frame_json.cpp api/live_simulation.cpp api/preset_store.cpp api/sweep_jobs.cpp)
+  api/frame_json.cpp api/json_appender.cpp api/live_simulation.cpp api/preset_store.cpp api/sweep_jobs.cpp
+  api/foxglove_channels.cpp api/foxglove_messages.cpp api/foxglove_parameters.cpp api/foxglove_server.cpp)
 target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study PRIVATE bopbop_warnings)
 target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}")

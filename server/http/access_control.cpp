@@ -77,6 +77,20 @@ bool authorized(const AccessPolicy& policy, const std::string& authorization) {
   return same_secret(trimmed(authorization.substr(scheme.size())), policy.token);
 }
 
+std::string websocket_credential(const std::string& authorization, const std::string& query) {
+  if (!authorization.empty()) return authorization;
+  std::istringstream in(query);
+  for (std::string item; std::getline(in, item, '&');) {
+    if (item.rfind("token=", 0) != 0) continue;
+    try {
+      return "Bearer " + percent_decode(item.substr(6));
+    } catch (const ApiError&) {
+      return "";  // a malformed token is no token
+    }
+  }
+  return "";
+}
+
 bool cross_origin_allowed(const AccessPolicy& policy, const std::string& origin) {
   return std::find(policy.origins.begin(), policy.origins.end(), origin) != policy.origins.end();
 }

@@ -28,6 +28,10 @@ bool changes_state(const std::string& method);
 /// Whether `authorization` (the header as sent) carries the policy's token; compared in constant
 /// time so that the answer's timing tells nothing of the token.
 bool authorized(const AccessPolicy& policy, const std::string& authorization);
+/// A WebSocket client's credential, in the form of an Authorization header: the header it sent,
+/// else "Bearer <token>" from a token= in its query (a browser cannot set headers on a WebSocket),
+/// else "". Check it with authorized().
+std::string websocket_credential(const std::string& authorization, const std::string& query);
 /// A browser's WebSocket upgrade may come from the page's own origin (http or https on the Host
 /// the request names) or from the allow-list; a request with no Origin is no browser's.
 bool origin_allowed(const AccessPolicy& policy, const std::string& origin, const std::string& host);

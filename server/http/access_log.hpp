@@ -1,5 +1,6 @@
 #pragma once
-// One line per request on stderr: time (UTC), method, target, status, duration, bytes sent.
+// One line per request on stderr: time (UTC), method, target (a token= in its query hidden),
+// status, duration, bytes sent.
 #include <chrono>
 #include <cstddef>
 #include <string_view>

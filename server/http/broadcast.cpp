@@ -1,39 +1,31 @@
 #include "broadcast.hpp"
 
-#include <vector>
 
 namespace bopbop::http {
 
-void Broadcast::join(MessageSink* key, std::weak_ptr<MessageSink> sink) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  sinks_[key] = std::move(sink);
-  clients_ = sinks_.size();
+void Broadcast::open(StreamClient& client) {
+  // The hello is queued before the client joins, so it is the first message the client gets.
+  if (hello_) client.send({hello_, false});
+  clients_set_.insert(&client);
+  counters_.clients = static_cast<long>(clients_set_.size());
 }
 
-void Broadcast::leave(MessageSink* key) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  sinks_.erase(key);
-  clients_ = sinks_.size();
+void Broadcast::leave(StreamClient& client) {
+  clients_set_.erase(&client);
+  counters_.clients = static_cast<long>(clients_set_.size());
 }
 
-std::size_t Broadcast::clients() const { return clients_.load(); }
-
-std::vector<std::weak_ptr<MessageSink>> Broadcast::snapshot() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<std::weak_ptr<MessageSink>> sinks;
-  sinks.reserve(sinks_.size());
-  for (const auto& entry : sinks_) sinks.push_back(entry.second);
-  return sinks;
-}
-
-void Broadcast::send(const OutgoingMessage& message) {
-  for (const auto& weak : snapshot())
-    if (const auto sink = weak.lock()) sink->deliver(message);
+void Broadcast::send(OutgoingMessage message) {
+  loop_.post([this, message = std::move(message)] {
+    for (StreamClient* client : clients_set_) client->send(message);
+  });
 }
 
 void Broadcast::close_all() {
-  for (const auto& weak : snapshot())
-    if (const auto sink = weak.lock()) sink->close();
+  loop_.post([this] {
+    // close() defers its leave(), so the set does not change under the loop.
+    for (StreamClient* client : clients_set_) client->close();
+  });
 }
 
 }  // namespace bopbop::http

@@ -1,57 +1,48 @@
 #pragma once
-// The registry of WebSocket clients and the one place messages fan out from (Beast's
-// chat-multi example). Its mutex guards only the registry: sending happens after it is
-// released, so a slow client never holds up the loop that produces frames.
-#include <atomic>
+// The /ws stream: every client gets the hello, then every message (Beast's chat-multi example,
+// on the streams' thread of stream_loop.hpp). send() may be called from any thread: it hands
+// the shared message to the streams' thread, which queues it at each client with no lock and no
+// allocation per client.
+#include "stream_loop.hpp"
+#include "stream_service.hpp"
+
 #include <cstddef>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <unordered_map>
-#include <vector>
+#include <unordered_set>
 
 namespace bopbop::http {
 
-/// A message serialised once and shared by every client it goes to. State frames may be
-/// dropped for a slow client (a newer one supersedes them); other messages may not.
-struct OutgoingMessage {
-  std::shared_ptr<const std::string> text;
-  bool droppable = false;
-};
-
-/// A client of the stream, as the registry sees it (the WebSocket session).
-class MessageSink {
+class Broadcast : public StreamService {
  public:
-  virtual ~MessageSink() = default;
-  virtual void deliver(const OutgoingMessage& message) = 0;  // any thread; must not block
-  virtual void close() = 0;                                  // any thread: a going-away close
-};
+  /// Clients are served on `loop`'s thread; `loop` must outlive the broadcast's use.
+  explicit Broadcast(StreamLoop& loop) : loop_(loop) {}
 
-struct StreamCounters {
-  std::atomic<long> frames_sent{0}, frames_dropped{0}, messages_sent{0}, clients_evicted{0};
-};
+  /// The first message every client gets (set before the server starts).
+  void set_hello(std::shared_ptr<const std::string> hello) { hello_ = std::move(hello); }
 
-class Broadcast {
- public:
-  void join(MessageSink* key, std::weak_ptr<MessageSink> sink);
-  void leave(MessageSink* key);
-  std::size_t clients() const;
-  bool has_clients() const { return clients_.load(std::memory_order_relaxed) > 0; }
+  std::size_t clients() const { return static_cast<std::size_t>(counters_.clients.load()); }
+  bool has_clients() const { return counters_.clients.load(std::memory_order_relaxed) > 0; }
 
-  void send(const OutgoingMessage& message);
+  /// To every client; any thread.
+  void send(OutgoingMessage message);
+  /// A state frame (droppable for a slow client); any thread.
   void send_state(std::string frame) { send({std::make_shared<const std::string>(std::move(frame)), true}); }
+  /// An announcement (never dropped); any thread.
   void send_event(std::string message) { send({std::make_shared<const std::string>(std::move(message)), false}); }
+  /// A going-away close to every client; any thread.
   void close_all();
 
-  StreamCounters& counters() { return counters_; }
+  void open(StreamClient& client) override;
+  void receive(StreamClient&, std::string_view, bool) override {}  // the stream is server to client
+  void leave(StreamClient& client) override;
+  StreamCounters& counters() override { return counters_; }
   const StreamCounters& counters() const { return counters_; }
 
  private:
-  std::vector<std::weak_ptr<MessageSink>> snapshot() const;
-
-  mutable std::mutex mutex_;
-  std::unordered_map<MessageSink*, std::weak_ptr<MessageSink>> sinks_;
-  std::atomic<std::size_t> clients_{0};
+  StreamLoop& loop_;
+  std::shared_ptr<const std::string> hello_;
+  std::unordered_set<StreamClient*> clients_set_;  // streams' thread only
   StreamCounters counters_;
 };
 

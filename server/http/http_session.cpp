@@ -4,6 +4,7 @@
 #include "websocket_session.hpp"
 
 #include <boost/beast/websocket/rfc6455.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <iostream>
@@ -132,22 +133,63 @@ void HttpSession::upgrade() {
   const auto stream = std::find_if(shared_.streams.begin(), shared_.streams.end(),
                                    [&path](const StreamEndpoint& s) { return s.path == path; });
   if (stream == shared_.streams.end()) {
-    keep_alive_ = false;
-    return answer(error_response(ApiError(404, "not_found", "no WebSocket at " + path + " (the stream is /ws)")));
+    std::string paths;
+    for (const StreamEndpoint& s : shared_.streams) paths += (paths.empty() ? "" : ", ") + s.path;
+    return refuse_upgrade(ApiError(404, "not_found", "no WebSocket at " + path + " (the streams: " + paths + ")"));
   }
   // Another site's page must not watch through a visitor's browser (cross-site WebSocket hijacking).
   const auto& request = parser_->get();
   const std::string origin(request[beast_http::field::origin]);
-  if (!origin_allowed(shared_.access, origin, std::string(request[beast_http::field::host]))) {
-    keep_alive_ = false;
-    return answer(error_response(ApiError(
+  if (!origin_allowed(shared_.access, origin, std::string(request[beast_http::field::host])))
+    return refuse_upgrade(ApiError(
         403, "origin_not_allowed",
-        "WebSocket from origin " + origin + " refused: only the page's own origin, or one given to --allow-origins")));
+        "WebSocket from origin " + origin + " refused: only the page's own origin, or one given to --allow-origins"));
+  std::string offered;  // the header may come more than once: one list
+  for (const auto& field : boost::make_iterator_range(request.equal_range(beast_http::field::sec_websocket_protocol)))
+    offered += (offered.empty() ? "" : ",") + std::string(field.value());
+  std::string subprotocol = chosen_subprotocol(offered, stream->subprotocols);
+  if (!stream->subprotocols.empty() && subprotocol.empty()) {
+    std::string spoken;
+    for (const std::string& s : stream->subprotocols) spoken += (spoken.empty() ? "" : " or ") + s;
+    return refuse_upgrade(ApiError(400, "unsupported_subprotocol",
+                                   path + " speaks " + spoken + ": offer one in Sec-WebSocket-Protocol"));
   }
   log_request(method_, target_, 101, Clock::now() - started_, 0);
-  std::make_shared<WebSocketSession>(stream_.release_socket(), stream->broadcast, shared_.limits, stream->hello,
+  start_stream(*stream, std::move(subprotocol));
+}
+
+void HttpSession::refuse_upgrade(const ApiError& error) {
+  keep_alive_ = false;
+  answer(error_response(error));
+}
+
+// The socket moves to the streams' io_context, where its session runs from now on.
+void HttpSession::start_stream(const StreamEndpoint& endpoint, std::string subprotocol) {
+  const auto& request = parser_->get();
+  ClientHandshake handshake{std::move(subprotocol), target_.substr(std::min(target_.size(), target_.find('?') + 1)),
+                            std::string(request[beast_http::field::authorization])};
+  tcp::socket socket = stream_.release_socket();
+  beast::error_code ec;
+  const tcp protocol = socket.local_endpoint(ec).protocol();
+  const tcp::socket::native_handle_type handle = socket.release(ec);
+  if (ec) return fail(ec, "upgrade");
+  tcp::socket moved(*shared_.stream_loop.context(), protocol, handle);
+  std::make_shared<WebSocketSession>(std::move(moved), endpoint.service, shared_.limits, std::move(handshake),
                                      std::move(slot_))
       ->run(parser_->release());
+}
+
+std::string chosen_subprotocol(const std::string& offered, const std::vector<std::string>& spoken) {
+  std::size_t start = 0;
+  while (start <= offered.size()) {
+    const std::size_t end = std::min(offered.find(',', start), offered.size());
+    std::string item = offered.substr(start, end - start);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (std::find(spoken.begin(), spoken.end(), item) != spoken.end()) return item;
+    start = end + 1;
+  }
+  return "";
 }
 
 void HttpSession::answer(ApiResponse api) {

@@ -1,12 +1,14 @@
 #pragma once
 // One HTTP connection (Beast's advanced_server): reads a request within the header and body
 // limits, hands it to the Site, writes the answer, and again while the client keeps it alive; an
-// Upgrade to a stream's path becomes a WebSocketSession of that stream. One request at a time: the next is
-// read only once the answer is written, so a client cannot queue work on the server.
+// Upgrade to a stream's path becomes a WebSocketSession of that stream, on the streams' thread.
+// One request at a time: the next is read only once the answer is written, so a client cannot
+// queue work on the server.
 #include "access_control.hpp"
-#include "broadcast.hpp"
 #include "connection_limit.hpp"
 #include "site.hpp"
+#include "stream_loop.hpp"
+#include "stream_service.hpp"
 #include "transport_limits.hpp"
 
 #include <boost/asio/dispatch.hpp>
@@ -26,11 +28,12 @@ namespace beast_http = beast::http;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
-/// A WebSocket endpoint: its path, the registry its clients join, and the first message each gets.
+/// A WebSocket endpoint: its path, the subprotocols it speaks (Sec-WebSocket-Protocol; none: it
+/// selects none, whatever the client offers), and the service its clients talk to.
 struct StreamEndpoint {
   std::string path;
-  Broadcast& broadcast;
-  std::shared_ptr<const std::string> hello;
+  std::vector<std::string> subprotocols;
+  StreamService& service;
 };
 
 /// What every session shares, owned by `bopbop serve`.
@@ -39,7 +42,12 @@ struct SessionShared {
   std::vector<StreamEndpoint> streams;
   const TransportLimits& limits;
   const AccessPolicy& access;
+  StreamLoop& stream_loop;  // where the WebSocket sessions run
 };
+
+/// The first subprotocol of `offered` (the Sec-WebSocket-Protocol header's comma-separated list,
+/// in the client's order of preference) that `spoken` has; "" when none.
+std::string chosen_subprotocol(const std::string& offered, const std::vector<std::string>& spoken);
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
@@ -54,6 +62,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void refuse(beast::error_code ec);
   void handle();
   void upgrade();
+  void refuse_upgrade(const ApiError& error);
+  void start_stream(const StreamEndpoint& endpoint, std::string subprotocol);
   void answer(ApiResponse response);
   void on_write(bool close, beast::error_code ec, std::size_t bytes);
   void do_close();

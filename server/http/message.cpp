@@ -16,7 +16,30 @@ bool is_json(const std::string& content_type) {
   return type == "application/json";
 }
 
+int hex_digit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
 }  // namespace
+
+std::string percent_decode(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '%') {
+      out += text[i];
+      continue;
+    }
+    const int hi = i + 2 < text.size() ? hex_digit(text[i + 1]) : -1, lo = hi >= 0 ? hex_digit(text[i + 2]) : -1;
+    if (lo < 0) throw ApiError(400, "bad_path", "malformed percent-encoding in " + text);
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  if (out.find('\0') != std::string::npos) throw ApiError(400, "bad_path", "the path holds a NUL byte");
+  return out;
+}
 
 nlohmann::json json_body(const ApiRequest& request, bool required) {
   if (request.body.empty()) {

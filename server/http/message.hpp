@@ -65,6 +65,10 @@ class ApiError : public std::runtime_error {
   int retry_after_ = 0;
 };
 
+/// `text` with its %XX escapes decoded, once.
+/// @throws ApiError 400 bad_path for a malformed escape or a decoded NUL byte.
+std::string percent_decode(const std::string& text);
+
 /// The body as a JSON object; null when empty and allowed to be. Throws ApiError: 400 for a
 /// missing or malformed body, 415 for one not sent as application/json.
 nlohmann::json json_body(const ApiRequest& request, bool required);

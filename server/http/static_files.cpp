@@ -13,31 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 ApiError bad_path(const std::string& why) { return ApiError(400, "bad_path", why); }
 ApiError not_found(const std::string& path) { return ApiError(404, "not_found", "no file " + path); }
-
-std::string percent_decode(const std::string& path) {
-  std::string out;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    if (path[i] != '%') {
-      out += path[i];
-      continue;
-    }
-    const int hi = i + 2 < path.size() ? hex_digit(path[i + 1]) : -1, lo = hi >= 0 ? hex_digit(path[i + 2]) : -1;
-    if (lo < 0) throw bad_path("malformed percent-encoding in " + path);
-    out += static_cast<char>(hi * 16 + lo);
-    i += 2;
-  }
-  if (out.find('\0') != std::string::npos) throw bad_path("the path holds a NUL byte");
-  return out;
-}
 
 std::vector<std::string> segments(const std::string& decoded) {
   std::vector<std::string> parts;

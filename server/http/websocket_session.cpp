@@ -1,6 +1,8 @@
 #include "websocket_session.hpp"
 
-#include <algorithm>
+#include <boost/asio/post.hpp>
+
+#include <array>
 #include <iostream>
 
 namespace bopbop::http {
@@ -21,17 +23,23 @@ void fail(const beast::error_code& ec, const char* what) {
 
 }  // namespace
 
-WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Broadcast& broadcast, const TransportLimits& limits,
-                                   std::shared_ptr<const std::string> hello, ConnectionSlot slot)
+WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, StreamService& service,
+                                   const TransportLimits& limits, ClientHandshake handshake, ConnectionSlot slot)
     : ws_(std::move(socket)),
-      broadcast_(broadcast),
+      service_(service),
       limits_(limits),
-      hello_(std::move(hello)),
-      slot_(std::move(slot)) {}
+      handshake_(std::move(handshake)),
+      slot_(std::move(slot)),
+      queue_(limits.queued_messages) {}
 
 WebSocketSession::~WebSocketSession() { leave(); }
 
-void WebSocketSession::run(const beast::http::request<beast::http::string_body>& upgrade) {
+void WebSocketSession::run(beast::http::request<beast::http::string_body> upgrade) {
+  upgrade_ = std::move(upgrade);
+  net::post(ws_.get_executor(), [self = shared_from_this()] { self->accept(); });
+}
+
+void WebSocketSession::accept() {
   beast::error_code ignored;
   auto& socket = beast::get_lowest_layer(ws_).socket();
   // A small kernel buffer: a stalled client holds about a second of frames there, not megabytes.
@@ -44,90 +52,89 @@ void WebSocketSession::run(const beast::http::request<beast::http::string_body>&
   timeout.idle_timeout = limits_.websocket_idle;
   timeout.keep_alive_pings = true;
   ws_.set_option(timeout);
-  ws_.set_option(websocket::stream_base::decorator(
-      [](websocket::response_type& response) { response.set(beast::http::field::server, "bopbop"); }));
+  ws_.set_option(websocket::stream_base::decorator([subprotocol = handshake_.subprotocol](websocket::response_type& r) {
+    r.set(beast::http::field::server, "bopbop");
+    if (!subprotocol.empty()) r.set(beast::http::field::sec_websocket_protocol, subprotocol);
+  }));
   ws_.read_message_max(limits_.client_message);
-  ws_.async_accept(upgrade, beast::bind_front_handler(&WebSocketSession::on_accept, shared_from_this()));
+  ws_.async_accept(upgrade_, beast::bind_front_handler(&WebSocketSession::on_accept, shared_from_this()));
 }
 
 void WebSocketSession::on_accept(beast::error_code ec) {
+  upgrade_ = {};
   if (ec) return fail(ec, "accept");
-  // The hello is queued before the session joins, so it is the first message the client gets.
-  on_deliver({hello_, false});
   joined_ = true;
-  broadcast_.join(this, weak_from_this());
+  service_.open(*this);
   do_read();
 }
 
-// The stream is server to client: what a client sends is read (so that pings, pongs and the
-// close handshake are processed) and then discarded.
 void WebSocketSession::do_read() {
-  ws_.async_read(buffer_, beast::bind_front_handler(&WebSocketSession::on_read, shared_from_this()));
+  ws_.async_read(buffer_,
+                 with_memory(memory_, beast::bind_front_handler(&WebSocketSession::on_read, shared_from_this())));
 }
 
+// Whatever the client sends goes to the service whole; the read also processes pings, pongs and
+// the close handshake.
 void WebSocketSession::on_read(beast::error_code ec, std::size_t) {
   if (ec) {
     leave();
     return fail(ec, "read");
   }
+  const auto data = buffer_.cdata();
+  if (joined_) service_.receive(*this, {static_cast<const char*>(data.data()), data.size()}, ws_.got_binary());
   buffer_.consume(buffer_.size());
   do_read();
 }
 
-void WebSocketSession::deliver(const OutgoingMessage& message) {
-  net::post(ws_.get_executor(), [self = shared_from_this(), message] { self->on_deliver(message); });
-}
-
-void WebSocketSession::on_deliver(const OutgoingMessage& message) {
-  if (closing_) return;
-  if (queue_.size() >= limits_.queued_messages && !drop_oldest_state()) {
-    if (message.droppable) {
-      ++broadcast_.counters().frames_dropped;
+void WebSocketSession::send(const OutgoingMessage& message) {
+  if (closing_ || !joined_) return;
+  if (queue_.full()) {
+    if (queue_.drop_oldest_droppable()) {
+      ++service_.counters().frames_dropped;
+    } else if (message.droppable) {
+      ++service_.counters().frames_dropped;
       return;
+    } else {
+      // Only announcements are queued and the client reads none of them: it is too far behind.
+      ++service_.counters().clients_evicted;
+      return close();
     }
-    // Only announcements are queued and the client reads none of them: it is too far behind.
-    ++broadcast_.counters().clients_evicted;
-    return close();
   }
-  queue_.push_back(message);
+  queue_.push(message);
   if (!writing_) do_write();
-}
-
-// The oldest state frame waiting (not the one being written): true when one was dropped.
-bool WebSocketSession::drop_oldest_state() {
-  const auto first = queue_.begin() + (writing_ ? 1 : 0);
-  const auto oldest = std::find_if(first, queue_.end(), [](const OutgoingMessage& m) { return m.droppable; });
-  if (oldest == queue_.end()) return false;
-  queue_.erase(oldest);
-  ++broadcast_.counters().frames_dropped;
-  return true;
 }
 
 void WebSocketSession::do_write() {
   writing_ = true;
-  ws_.text(true);
-  ws_.async_write(net::buffer(*queue_.front().text),
-                  beast::bind_front_handler(&WebSocketSession::on_write, shared_from_this()));
+  in_flight_ = queue_.pop();
+  ws_.binary(in_flight_.binary);
+  const std::array<net::const_buffer, 2> buffers{net::buffer(in_flight_.prefix.data(), in_flight_.prefix_size),
+                                                 net::buffer(*in_flight_.text)};
+  ws_.async_write(buffers,
+                  with_memory(memory_, beast::bind_front_handler(&WebSocketSession::on_write, shared_from_this())));
 }
 
 void WebSocketSession::on_write(beast::error_code ec, std::size_t) {
   if (ec) {
+    writing_ = false;
+    in_flight_ = {};
     leave();
     return fail(ec, "write");
   }
-  ++(queue_.front().droppable ? broadcast_.counters().frames_sent : broadcast_.counters().messages_sent);
-  queue_.pop_front();
-  if (queue_.empty()) {
+  ++(in_flight_.droppable ? service_.counters().frames_sent : service_.counters().messages_sent);
+  in_flight_ = {};
+  if (queue_.empty() || closing_) {
     writing_ = false;
     return;
   }
   do_write();
 }
 
+// Deferred: a service may close a client while it walks its clients, and leave() changes them.
 void WebSocketSession::close() {
+  if (closing_) return;
+  closing_ = true;
   net::post(ws_.get_executor(), [self = shared_from_this()] {
-    if (self->closing_) return;
-    self->closing_ = true;
     self->leave();
     self->ws_.async_close(websocket::close_code::going_away, [self](beast::error_code ec) { fail(ec, "close"); });
   });
@@ -136,7 +143,7 @@ void WebSocketSession::close() {
 void WebSocketSession::leave() {
   if (!joined_) return;
   joined_ = false;
-  broadcast_.leave(this);
+  service_.leave(*this);
 }
 
 }  // namespace bopbop::http
