@@ -34,6 +34,7 @@ struct ApiContext {
   Workers& workers;                          // solves and disk writes, off the I/O threads
   http::CachedBody& figures;                 // GET /api/figures: two sweeps, made once
   const http::ConnectionLimit& connections;  // for /api/stats
+  const http::StreamCounters& foxglove;      // the Foxglove stream's, for /api/stats
   std::function<unsigned long()> requests;   // requests read since the start, for /api/stats
   std::string session_id;                    // new per server start
   std::string model_body;                    // GET /api/model, serialised once

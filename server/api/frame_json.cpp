@@ -1,66 +1,10 @@
 #include "frame_json.hpp"
 
+#include "json_appender.hpp"
+
 #include <nlohmann/json.hpp>
 
-#include <charconv>
-#include <cmath>
-
 namespace bopbop::api {
-
-namespace {
-
-// Appends JSON to a string; numbers at a fixed number of significant digits, non-finite as null.
-class JsonAppender {
- public:
-  explicit JsonAppender(std::string& out) : out_(out) {}
-  JsonAppender& raw(const std::string& text) {
-    out_ += text;
-    return *this;
-  }
-  JsonAppender& raw(const char* text) {
-    out_ += text;
-    return *this;
-  }
-  JsonAppender& number(double v, int digits = 6) {
-    if (!std::isfinite(v)) return raw("null");
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits).ptr;
-    out_.append(buffer, end);
-    return *this;
-  }
-  JsonAppender& integer(long v) {
-    out_ += std::to_string(v);
-    return *this;
-  }
-  JsonAppender& boolean(bool v) { return raw(v ? "true" : "false"); }
-  template <std::size_t N>
-  JsonAppender& array(const std::array<double, N>& values) {
-    out_ += '[';
-    for (std::size_t i = 0; i < N; ++i) {
-      if (i) out_ += ',';
-      number(values[i]);
-    }
-    out_ += ']';
-    return *this;
-  }
-  // {"name":value, ...} with the keys already quoted and followed by ':'.
-  JsonAppender& by_name(const std::vector<std::string>& keys, const JointValues& values) {
-    out_ += '{';
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (i) out_ += ',';
-      raw(keys[i]).number(values[i]);
-    }
-    out_ += '}';
-    return *this;
-  }
-
- private:
-  std::string& out_;
-};
-
-std::string quoted_key(const std::string& name) { return nlohmann::json(name).dump() + ":"; }
-
-}  // namespace
 
 FrameWriter::FrameWriter(const Model& model) {
   for (const Link& link : model.links) link_keys_.push_back(quoted_key(link.name));

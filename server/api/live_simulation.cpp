@@ -42,6 +42,7 @@ void LiveSimulation::on_frame(const Frame& frame) {
   if (frame.step != last_step_) announce_if_taken(frame);
   // No client, no serialisation: the loop's cost does not depend on whether anyone watches.
   if (broadcast_.has_clients()) broadcast_.send_state(writer_.state(frame));
+  if (frame_listener_) frame_listener_(frame);
 }
 
 // A new gait is taken only at a step boundary, so the status is looked at only there.

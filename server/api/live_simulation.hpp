@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -25,6 +26,10 @@ class LiveSimulation {
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
+
+  /// Also hands every frame to `listener`, on the loop's thread, after /ws has it (the Foxglove
+  /// stream); set before start().
+  void set_frame_listener(std::function<void(const Frame&)> listener) { frame_listener_ = std::move(listener); }
 
   void start();  ///< starts the loop's thread
   void stop();   ///< stops and joins the loop; idempotent
@@ -44,6 +49,7 @@ class LiveSimulation {
   void announce_if_taken(const Frame& frame);
 
   http::Broadcast& broadcast_;
+  std::function<void(const Frame&)> frame_listener_;
   Director director_;
   FrameWriter writer_;
   std::atomic<bool> stop_{false};

@@ -5,6 +5,12 @@
 // which method and path reach which.
 #include "context.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace bopbop::api {
 
 /// health and stats (stats_resource.cpp)
@@ -19,9 +25,27 @@ void get_openapi(ApiContext& context, Call& call);
 void get_gait(ApiContext& context, Call& call);
 void put_gait(ApiContext& context, Call& call);
 
+/// A change of the live gait, checked: the gait asked for and the one it builds on.
+struct GaitChange {
+  GaitParameters gait;
+  std::shared_ptr<const Solution> latest;  // pending if there is one, else walked
+};
+/// The gait `body` asks for over the latest one accepted (a partial body keeps its other fields),
+/// checked as PUT /api/gait checks it; nothing changes.
+/// @throws ApiError 400 invalid_parameter or malformed_json, or ParameterError, naming the field.
+GaitChange gait_change(const ApiContext& context, const nlohmann::json& body);
+/// Solves `change` (warm from the latest gait), hands it to the Director for the next step
+/// boundary and announces it on /ws: PUT /api/gait's answer. On a worker thread: it solves. `by`
+/// names the request in the announcement of a refusal.
+/// @throws InfeasibleGait (announced on /ws), ApiError 422 when the solved gait cannot be walked live.
+ApiResponse walk_gait(ApiContext& context, const GaitChange& change, const std::string& by);
+
 /// the live simulation (sim_resource.cpp)
 void get_sim(ApiContext& context, Call& call);
 void put_sim(ApiContext& context, Call& call);
+/// The Director's commands for PUT /api/sim's body {"paused", "speed"}, checked; nothing is posted.
+/// @throws ApiError 400 invalid_parameter naming the field.
+std::vector<Command> sim_commands(const nlohmann::json& body);
 void post_reset(ApiContext& context, Call& call);
 void post_push(ApiContext& context, Call& call);
 

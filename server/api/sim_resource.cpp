@@ -35,8 +35,7 @@ void get_sim(ApiContext& context, Call& call) {
   call.respond(http::json_response(200, sim_json(context.live.status())));
 }
 
-void put_sim(ApiContext& context, Call& call) {
-  const json body = http::json_body(call.request, true);
+std::vector<Command> sim_commands(const json& body) {
   only_fields(body, {"paused", "speed"});
   if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4) or both");
   if (body.contains("paused") && !body.at("paused").is_boolean())
@@ -53,7 +52,12 @@ void put_sim(ApiContext& context, Call& call) {
     pause.kind = body.at("paused").get<bool>() ? Command::pause : Command::resume;
     commands.push_back(pause);
   }
-  for (const Command& command : commands) context.live.post(command);
+  return commands;
+}
+
+void put_sim(ApiContext& context, Call& call) {
+  const json body = http::json_body(call.request, true);
+  for (const Command& command : sim_commands(body)) context.live.post(command);
   call.respond(accepted(body));
 }
 

@@ -27,6 +27,15 @@ double process_cpu_seconds() {
   return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
+// A stream's clients and counters (the Foxglove stream's; /ws's are the server's own fields).
+json stream_json(const http::StreamCounters& c) {
+  return {{"clients", c.clients.load()},
+          {"frames_sent", c.frames_sent.load()},
+          {"frames_dropped", c.frames_dropped.load()},
+          {"messages_sent", c.messages_sent.load()},
+          {"clients_evicted", c.clients_evicted.load()}};
+}
+
 }  // namespace
 
 ApiResponse raw_json(std::string body) {
@@ -67,6 +76,7 @@ void get_stats(ApiContext& context, Call& call) {
                  {"frames_dropped", counters.frames_dropped.load()},
                  {"messages_sent", counters.messages_sent.load()},
                  {"clients_evicted", counters.clients_evicted.load()},
+                 {"foxglove", stream_json(context.foxglove)},
                  {"sweeps_running", context.sweeps.running()},
                  {"solves", context.workers.solves()},
                  {"solves_waiting", context.workers.waiting()},

@@ -3,6 +3,7 @@
 // runs the I/O threads until SIGINT or SIGTERM.
 #include "subcommands.hpp"
 
+#include "api/foxglove_server.hpp"
 #include "api/frame_json.hpp"
 #include "api/model_resource.hpp"
 #include "api/resources.hpp"
@@ -16,6 +17,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -46,6 +48,7 @@ struct ServeOptions {
   int threads = 1;  // I/O threads
   std::chrono::seconds idle{30};
   AccessPolicy access;
+  std::string urdf;  // the robot's URDF text, for Foxglove's /robot_description
 };
 
 std::string data_folder(const Arguments& args) {
@@ -81,6 +84,7 @@ struct Server {
       : transport_limits(transport_limits_of(options)),
         access(options.access),
         robot(std::move(robot_in)),
+        broadcast(streams),
         live(robot, initial_gait(robot), broadcast),
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         presets(options.data, api_limits.presets),
@@ -99,25 +103,34 @@ struct Server {
                 workers,
                 figures,
                 connections,
+                foxglove_counters,
                 [this] { return site.requests(); },
                 random_session_id(),
                 model_to_json(robot.model).dump(),
                 ""},
         router(context),
+        foxglove(context, access, streams, foxglove_counters, options.urdf),
         site(access, web,
-             [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); }, {"/ws"}),
+             [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); },
+             {"/ws", "/foxglove"}),
         shared{site,
-               {{"/ws", broadcast,
-                 std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id))}},
+               {{"/ws", {}, broadcast}, {"/foxglove", FoxgloveServer::subprotocols(), foxglove}},
                transport_limits,
-               access},
-        ioc(options.threads) {}
+               access,
+               streams},
+        ioc(options.threads) {
+    broadcast.set_hello(
+        std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id)));
+    live.set_frame_listener([this](const Frame& frame) { foxglove.on_frame(frame); });
+  }
 
-  // Whatever still produces messages or answers stops before the io_context it posts to goes.
+  // Whatever still produces messages or answers stops before the loops it posts to go; the
+  // streams' loop goes before the services its sessions leave.
   ~Server() {
     live.stop();
     sweeps.stop_all();
     solvers.join();
+    streams.stop();
   }
 
   static TransportLimits transport_limits_of(const ServeOptions& options) {
@@ -130,7 +143,9 @@ struct Server {
   const ApiLimits api_limits;
   const AccessPolicy access;
   Robot robot;
+  StreamLoop streams;  // the WebSocket sessions' thread
   Broadcast broadcast;
+  StreamCounters foxglove_counters;
   LiveSimulation live;
   SweepJobs sweeps;
   PresetStore presets;
@@ -141,6 +156,7 @@ struct Server {
   CachedBody figures;
   ApiContext context;
   Router router;
+  FoxgloveServer foxglove;
   Site site;
   SessionShared shared;
   net::io_context ioc;
@@ -157,6 +173,7 @@ void stop_on_signal(Server& server, net::signal_set& signals, net::steady_timer&
     server.live.stop();
     server.sweeps.stop_all();
     server.broadcast.close_all();
+    server.foxglove.close_all();
     grace.expires_after(kStopGrace);
     grace.async_wait([&server](const beast::error_code&) { server.ioc.stop(); });
   });
@@ -187,6 +204,7 @@ void serve_until_stopped(Server& server, const ServeOptions& options, const Argu
   net::signal_set signals(server.ioc, SIGINT, SIGTERM);
   net::steady_timer grace(server.ioc);
   stop_on_signal(server, signals, grace, listener);
+  server.streams.start();
   listener->run();
   server.live.start();
   std::cout << "BopBop is serving " << url_of(listener->local_endpoint()) << " (open it in a browser; Ctrl-C stops)"
@@ -222,6 +240,10 @@ ServeOptions options_of(const Arguments& args) {
   }
   options.web = args.text("web");
   options.data = data_folder(args);
+  const std::string urdf_path = args.text("models") + "/bopbop.urdf";
+  std::ifstream urdf(urdf_path);
+  if (!urdf) throw UsageError("--models: cannot read " + urdf_path);
+  options.urdf.assign(std::istreambuf_iterator<char>(urdf), std::istreambuf_iterator<char>());
   return options;
 }
 
@@ -244,7 +266,8 @@ int run_serve(const Arguments& args) {
 
 SubcommandEntry serve_subcommand() {
   return {{"serve",
-           "Serve the web front end, the REST API (/api) and the WebSocket stream (/ws) on one port.",
+           "Serve the web front end, the REST API (/api) and the WebSocket streams (/ws, and /foxglove for "
+           "Foxglove) on one port.",
            {{"host", "ADDRESS", "IP address to bind; 0.0.0.0 for every interface (the container)", "127.0.0.1"},
             {"port", "PORT", "TCP port (0 to 65535; 0 picks a free one, printed at start)", "8080"},
             {"web", "DIR", "folder of the front end (index.html, ...)", BOPBOP_DEFAULT_WEB},
@@ -263,7 +286,7 @@ SubcommandEntry serve_subcommand() {
              "read when this is not given",
              ""},
             {"allow-origins", "LIST",
-             "comma-separated origins (https://host:port) besides the page's own that may open the WebSocket and "
+             "comma-separated origins (https://host:port) besides the page's own that may open the WebSockets and "
              "get CORS headers",
              ""}}},
           run_serve};

@@ -1,0 +1,81 @@
+#pragma once
+// Appends JSON to a string by hand, for the messages made at the display rate (state frames,
+// the Foxglove channels' messages): numbers at a fixed number of significant digits with
+// std::to_chars, non-finite ones as null, keys quoted once beforehand. Nothing here allocates
+// beyond the string's own growth.
+#include "engine/director.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bopbop::api {
+
+/// `name` as a JSON string followed by ':', ready to be appended as a key.
+std::string quoted_key(const std::string& name);
+
+/// Appends JSON to a string; numbers at a fixed number of significant digits, non-finite as null.
+class JsonAppender {
+ public:
+  explicit JsonAppender(std::string& out) : out_(out) {}
+  JsonAppender& raw(const std::string& text) {
+    out_ += text;
+    return *this;
+  }
+  JsonAppender& raw(const char* text) {
+    out_ += text;
+    return *this;
+  }
+  JsonAppender& number(double v, int digits = 6) {
+    if (!std::isfinite(v)) return raw("null");
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits).ptr;
+    out_.append(buffer, end);
+    return *this;
+  }
+  JsonAppender& integer(long v) {
+    char buffer[24];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+    out_.append(buffer, end);
+    return *this;
+  }
+  /// {"sec":s,"nsec":ns}: a Foxglove time of `ns` nanoseconds.
+  JsonAppender& time(std::uint64_t ns) {
+    raw("{\"sec\":").integer(static_cast<long>(ns / 1000000000u));
+    return raw(",\"nsec\":").integer(static_cast<long>(ns % 1000000000u)).raw("}");
+  }
+  /// {"x":..,"y":..,"z":..} of a 3-vector.
+  JsonAppender& xyz(const std::array<double, 3>& v) {
+    raw("{\"x\":").number(v[0]).raw(",\"y\":").number(v[1]);
+    return raw(",\"z\":").number(v[2]).raw("}");
+  }
+  JsonAppender& boolean(bool v) { return raw(v ? "true" : "false"); }
+  template <std::size_t N>
+  JsonAppender& array(const std::array<double, N>& values) {
+    out_ += '[';
+    for (std::size_t i = 0; i < N; ++i) {
+      if (i) out_ += ',';
+      number(values[i]);
+    }
+    out_ += ']';
+    return *this;
+  }
+  // {"name":value, ...} with the keys already quoted and followed by ':'.
+  JsonAppender& by_name(const std::vector<std::string>& keys, const JointValues& values) {
+    out_ += '{';
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (i) out_ += ',';
+      raw(keys[i]).number(values[i]);
+    }
+    out_ += '}';
+    return *this;
+  }
+
+ private:
+  std::string& out_;
+};
+
+}  // namespace bopbop::api
