@@ -4,3 +4,8 @@ foreach(name rest figures preset_durability examples)
   add_test(NAME api_${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(api_${name} PROPERTIES ENVIRONMENT "${server_test_env}" TIMEOUT 300)
 endforeach()
+
+# The Foxglove endpoint through Foxglove's own client library (@foxglove/ws-protocol, pinned in
+# tests/api/foxglove's lockfile), compared with /ws's frames (docs/foxglove.md).
+add_test(NAME api_foxglove COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run.sh $<TARGET_FILE:bopbop>)
+set_tests_properties(api_foxglove PROPERTIES TIMEOUT 300)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The server benchmarks of docs/performance.md ("Server"): starts `bopbop serve` on a free
 # loopback port, then runs wrk against GET /api/gait and POST /api/solve and the WebSocket load
-# client with 200 clients, one after the other, and stops the server.
+# client with 200 clients, then 50 /ws clients beside 50 Foxglove clients subscribed to every
+# channel (docs/foxglove.md), one after the other, and stops the server.
 #   tests/load/server_bench.sh [BOPBOP] [SECONDS]
 # BOPBOP defaults to build/release/server/bopbop (ws_load is looked for in the same build tree,
 # in ../tests/load/), SECONDS (each run) to 20. Needs wrk (Debian).
@@ -25,3 +26,7 @@ echo "## wrk POST /api/solve, 8 connections"
 wrk -t2 -c8 -d"${seconds}s" --latency -s tests/load/post_solve.lua "$url/api/solve" | grep -E "Latency|50%|90%|99%|Requests/sec|Socket errors|Non-2xx"
 echo "## WebSocket: 200 clients at the display rate (60 Hz)"
 "$ws_load" --url "$url" --clients 200 --seconds "$seconds"
+echo "## WebSocket: 50 /ws clients"
+"$ws_load" --url "$url" --clients 50 --seconds "$seconds"
+echo "## Foxglove: 50 clients subscribed to every channel"
+"$ws_load" --url "$url" --clients 50 --seconds "$seconds" --foxglove

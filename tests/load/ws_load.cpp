@@ -6,7 +6,11 @@
 // counts the indices skipped (frames the server dropped for it), `sequence_errors` the frames
 // whose index was not the previous one plus one.
 //
-//   ws_load [--url http://127.0.0.1:8080] [--clients 200] [--seconds 20]
+//   ws_load [--url http://127.0.0.1:8080] [--clients 200] [--seconds 20] [--foxglove]
+//
+// With --foxglove the clients speak the Foxglove WebSocket protocol at /foxglove instead: each
+// subscribes to every advertised channel (ids 1 to 7, docs/foxglove.md) and the frames timed are
+// the /tf messages; a gap of more than one display period in their timestamps counts as lost.
 //
 // Plain sockets and epoll, no JSON parsing of frames (the index is read from its fixed place at
 // the start): only their arrival times and order matter, and a client that spends its time
@@ -39,12 +43,24 @@ struct Options {
   int port = 8080;
   int clients = 200;
   double seconds = 20.0;
+  bool foxglove = false;
 };
+
+constexpr int kFoxgloveChannels = 7;          // /robot_description ... /bopbop/events
+constexpr std::uint32_t kFoxgloveTf = 2;      // /tf's channel id, subscribed under the same id
+constexpr double kDisplayPeriodNs = 1e9 / 60;  // the Director's display rate
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
+  for (int i = 1; i < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--foxglove") {
+      o.foxglove = true;
+      --i;
+      continue;
+    }
+    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+    const std::string value = argv[i + 1];
     if (flag == "--clients")
       o.clients = std::stoi(value);
     else if (flag == "--seconds")
@@ -54,7 +70,7 @@ Options parse(int argc, char** argv) {
       o.host = rest.substr(0, rest.find(':'));
       o.port = std::stoi(rest.substr(rest.find(':') + 1));
     } else {
-      throw std::invalid_argument("unknown flag " + flag + " (--url, --clients, --seconds)");
+      throw std::invalid_argument("unknown flag " + flag + " (--url, --clients, --seconds, --foxglove)");
     }
   }
   return o;
@@ -104,14 +120,26 @@ nlohmann::json get_stats(const Options& o) {
   return nlohmann::json::parse(body);
 }
 
+// A client's text message, masked with a zero mask (which leaves the payload as it is).
+std::string client_text(const std::string& payload) {
+  std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | 126), static_cast<char>(payload.size() >> 8),
+                       static_cast<char>(payload.size() & 0xff), 0, 0, 0, 0};
+  return frame + payload;
+}
+
 class Client {
  public:
-  explicit Client(const Options& o) : fd_(connect_to(o)) {
-    send_all(fd_, "GET /ws HTTP/1.1\r\nHost: " + o.host +
-                      "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+  Client(const Options& o) : fd_(connect_to(o)), foxglove_(o.foxglove) {
+    send_all(fd_, std::string(foxglove_ ? "GET /foxglove" : "GET /ws") + " HTTP/1.1\r\nHost: " + o.host +
+                      "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n" +
+                      (foxglove_ ? "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n" : "") +
                       "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n");
     const std::string head = read_head(fd_, buffer_);
     if (head.rfind("HTTP/1.1 101", 0) != 0) throw std::runtime_error("no upgrade: " + head.substr(0, head.find('\r')));
+    if (!foxglove_) return;
+    nlohmann::json subscriptions = nlohmann::json::array();
+    for (int id = 1; id <= kFoxgloveChannels; ++id) subscriptions.push_back({{"id", id}, {"channelId", id}});
+    send_all(fd_, client_text(nlohmann::json{{"op", "subscribe"}, {"subscriptions", subscriptions}}.dump()));
   }
   int fd() const { return fd_; }
   std::vector<Clock::time_point>& arrivals() { return arrivals_; }
@@ -153,15 +181,37 @@ class Client {
       }
       if (available < header + length) break;
       const std::size_t payload = start + header;
-      if (opcode == 0x1 && buffer_.compare(payload, kState.size(), kState) == 0) {
+      if (!foxglove_ && opcode == 0x1 && buffer_.compare(payload, kState.size(), kState) == 0) {
         arrivals_.push_back(now);
         // The whole frame is in the buffer, and its digits end at the next ','.
         check_sequence(std::strtol(buffer_.data() + payload + kState.size(), nullptr, 10));
+      }
+      if (foxglove_ && opcode == 0x2 && length >= 13 && byte(header) == 1 && little_endian(payload + 1, 4) == kFoxgloveTf) {
+        arrivals_.push_back(now);
+        check_time(little_endian(payload + 5, 8));
       }
       if (opcode == 0x9) pong(buffer_.substr(payload, length));
       start = payload + length;
     }
     buffer_.erase(0, start);
+  }
+
+  std::uint64_t little_endian(std::size_t at, int bytes) const {
+    std::uint64_t value = 0;
+    for (int i = bytes - 1; i >= 0; --i) value = (value << 8) | static_cast<unsigned char>(buffer_[at + i]);
+    return value;
+  }
+
+  // Message data timestamps (ns of simulated time) one display period apart: more is frames lost.
+  void check_time(std::uint64_t ns) {
+    if (last_time_ > 0 && ns > last_time_) {
+      const long periods = std::lround(static_cast<double>(ns - last_time_) / kDisplayPeriodNs);
+      if (periods > 1) {
+        ++sequence_errors_;
+        frames_lost_ += periods - 1;
+      }
+    }
+    last_time_ = ns;
   }
 
   void check_sequence(long index) {
@@ -179,6 +229,8 @@ class Client {
   }
 
   int fd_;
+  bool foxglove_;
+  std::uint64_t last_time_ = 0;
   std::string buffer_;
   std::vector<Clock::time_point> arrivals_;
   long last_index_ = -1;
@@ -257,7 +309,9 @@ int main(int argc, char** argv) {
           {"max", *std::max_element(intervals.begin(), intervals.end())}}},
         {"server_cpu_cores", delta("server", "cpu_seconds") / elapsed},
         {"director_modules_cpu_cores", (module_cpu(after) - module_cpu(before)) / elapsed},
-        {"frames_dropped", delta("server", "frames_dropped")},
+        {"frames_dropped", o.foxglove ? after["server"]["foxglove"]["frames_dropped"].get<double>() -
+                                            before["server"]["foxglove"]["frames_dropped"].get<double>()
+                                      : delta("server", "frames_dropped")},
         {"frames_lost", frames_lost},
         {"sequence_errors", sequence_errors},
         {"clients_losing_frames", clients_losing},

@@ -1,70 +1,24 @@
 // What the browser tests share: the real `bopbop serve` on a free loopback port, Debian's
 // chromium through playwright-core (never a downloaded browser), a strict Content-Security-Policy
 // on the page, and pixel comparisons of screenshots.
-import { spawn } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { startServer as startBopbop } from '../support/bopbop_server.mjs';
+
+export { api, until } from '../support/bopbop_server.mjs';
 
 export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const webDir = path.join(root, 'web');
 export const artifacts = path.join(root, 'build', 'web-artifacts');
 const binary = process.env.BOPBOP ?? path.join(root, 'build', 'release', 'server', 'bopbop');
 
-// Starts `bopbop serve` on `port` (0: a free one, read from what it prints) with its own presets
-// folder and any `extra` flags; resolves once it answers /api/health.
-export async function startServer({ port = 0, data, extra = [] } = {}) {
-  const dataDir = data ?? mkdtempSync(path.join(tmpdir(), 'bopbop-web-data-'));
-  const child = spawn(binary, ['serve', '--host', '127.0.0.1', '--port', String(port), '--web', webDir, '--data', dataDir, ...extra],
-    { stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  child.stderr.on('data', (chunk) => { log += chunk; });
-  const url = await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`bopbop serve did not start in 60 s:\n${log}`)), 60000);
-    let out = '';
-    child.stdout.on('data', (chunk) => {
-      out += chunk;
-      const match = /serving (http:\/\/[^\s/]+\/)/.exec(out);
-      if (match) {
-        clearTimeout(timer);
-        resolve(match[1]);
-      }
-    });
-    child.once('exit', (code) => {
-      clearTimeout(timer);
-      reject(new Error(`bopbop serve exited with ${code}:\n${log}`));
-    });
-    child.once('error', (error) => {
-      clearTimeout(timer);
-      reject(new Error(`cannot run ${binary} (set BOPBOP to the executable): ${error.message}`));
-    });
-  });
-  for (let i = 0; i < 100; ++i) {
-    try {
-      if ((await fetch(new URL('/api/health', url))).ok) break;
-    } catch {
-      await new Promise((resolve) => setTimeout(resolve, 100));
-    }
-  }
-  const exited = new Promise((resolve) => child.once('exit', resolve));
-  return {
-    url,
-    port: Number(new URL(url).port),
-    dataDir,
-    log: () => log,
-    async stop() {
-      if (child.exitCode === null) child.kill('SIGTERM');
-      const timer = setTimeout(() => child.kill('SIGKILL'), 5000);
-      await exited;
-      clearTimeout(timer);
-    },
-    removeData() {
-      rmSync(dataDir, { recursive: true, force: true });
-    },
-  };
+// Starts `bopbop serve` (support/bopbop_server.mjs) with the front end of web/.
+export function startServer(options = {}) {
+  return startBopbop({ binary, web: webDir, ...options });
 }
 
 // The policy the page sets itself (a <meta> in index.html) and the hash its import map needs.
@@ -168,22 +122,3 @@ export async function pixelTools(context) {
   };
 }
 
-export async function api(server, method, pathname, body) {
-  const response = await fetch(new URL(pathname, server.url), {
-    method,
-    headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
-    body: body === undefined ? undefined : JSON.stringify(body),
-  });
-  const text = await response.text();
-  return { status: response.status, body: text ? JSON.parse(text) : null };
-}
-
-export async function until(condition, { timeout = 10000, interval = 100, message = 'condition' } = {}) {
-  const end = Date.now() + timeout;
-  for (;;) {
-    const value = await condition();
-    if (value) return value;
-    if (Date.now() > end) throw new Error(`timed out after ${timeout} ms waiting for ${message}`);
-    await new Promise((resolve) => setTimeout(resolve, interval));
-  }
-}
