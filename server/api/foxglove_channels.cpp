@@ -87,8 +87,9 @@ json power_schema(const Model& model) {
 }
 
 json scene_update_schema() {
-  const json sphere = object("foxglove.SpherePrimitive", "a sphere",
-                             {{"pose", pose()}, {"size", vector3("foxglove.Vector3", "m, diameters")}, {"color", color()}});
+  const json sphere =
+      object("foxglove.SpherePrimitive", "a sphere",
+             {{"pose", pose()}, {"size", vector3("foxglove.Vector3", "m, diameters")}, {"color", color()}});
   const json cube = object("foxglove.CubePrimitive", "a box",
                            {{"pose", pose()}, {"size", vector3("foxglove.Vector3", "m, edges")}, {"color", color()}});
   const json arrow = object("foxglove.ArrowPrimitive", "an arrow along its pose's x",
@@ -145,9 +146,7 @@ json events_schema() {
                  {"step", integer("the step index at the event")}});
 }
 
-json string_schema() {
-  return object("std_msgs/String", "the URDF text", {{"data", text("the robot's URDF")}});
-}
+json string_schema() { return object("std_msgs/String", "the URDF text", {{"data", text("the robot's URDF")}}); }
 
 }  // namespace
 

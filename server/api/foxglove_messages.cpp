@@ -17,7 +17,7 @@ namespace {
 // Colours of the marks (r, g, b, a), as the web page draws them.
 constexpr std::array<double, 4> kZmpColour{0.90, 0.20, 0.20, 1.0}, kComColour{0.20, 0.70, 0.30, 1.0},
     kSoleColour{0.30, 0.50, 0.90, 0.35}, kPenColour{0.95, 0.65, 0.10, 1.0}, kPushColour{0.85, 0.10, 0.85, 1.0};
-constexpr double kMarkDiameter = 0.02;  // m, the ZMP's and the CoM's spheres
+constexpr double kMarkDiameter = 0.02;    // m, the ZMP's and the CoM's spheres
 constexpr double kSoleThickness = 0.002;  // m, the support sole's box
 constexpr double kPenThickness = 0.004;   // m, the trail's line
 constexpr double kPushScale = 0.005;      // m of arrow per N
@@ -118,7 +118,9 @@ std::string FoxgloveWriter::transforms(const Frame& f) const {
     const Pose relative = parent < 0 ? pose_of(f.links[l]) : pose_of(f.links[parent]).inverse() * pose_of(f.links[l]);
     if (l) json.raw(",");
     json.raw("{\"timestamp\":").time(time).raw(",\"parent_frame_id\":");
-    json.raw(parent < 0 ? std::string("\"world\"") : link_names_[parent]).raw(",\"child_frame_id\":").raw(link_names_[l]);
+    json.raw(parent < 0 ? std::string("\"world\"") : link_names_[parent])
+        .raw(",\"child_frame_id\":")
+        .raw(link_names_[l]);
     const Eigen::Quaterniond q(relative.linear());
     const Vec3& t = relative.translation();
     json.raw(",\"translation\":").xyz({t.x(), t.y(), t.z()});

@@ -59,7 +59,7 @@ class FoxgloveWriter {
 
   const Model& model_;
   std::vector<std::string> link_names_, joint_names_, joint_keys_;  // quoted: "\"pelvis\"", "\"pelvis\":"
-  std::vector<int> parent_;  // each link's URDF parent link, -1 for the root
+  std::vector<int> parent_;                                         // each link's URDF parent link, -1 for the root
   // The trail's current chunk (world, m) and the state events compare with: Director thread only.
   std::vector<std::array<double, 3>> trail_;
   long chunk_ = -1, marks_index_ = -1;  // the trail's chunk, and the frame index it last saw

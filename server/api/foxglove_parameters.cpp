@@ -55,7 +55,8 @@ json parameter_values(const GaitParameters& gait, const SimStatus& status, const
   all.push_back(parameter(kSim + std::string("speed"), status.speed));
   all.push_back(parameter(kSim + std::string("paused"), status.paused));
   for (json& p : all)
-    if (accepted.contains(p["name"].get<std::string>())) p = parameter(p["name"], accepted[p["name"].get<std::string>()]);
+    if (accepted.contains(p["name"].get<std::string>()))
+      p = parameter(p["name"], accepted[p["name"].get<std::string>()]);
   if (names.empty()) return all;
   json wanted = json::array();
   for (const json& p : all)

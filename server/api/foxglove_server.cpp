@@ -22,12 +22,13 @@ std::shared_ptr<const std::string> shared(std::string text) {
 }
 
 std::string server_info(const ApiContext& context) {
-  return json{{"op", "serverInfo"},
-              {"name", std::string("BopBop ") + BOPBOP_VERSION},
-              {"capabilities", {"time", "parameters"}},
-              {"supportedEncodings", {"json"}},
-              {"metadata", {{"version", BOPBOP_VERSION}, {"display_rate", std::to_string(context.live.rates().display)}}},
-              {"sessionId", context.session_id}}
+  return json{
+      {"op", "serverInfo"},
+      {"name", std::string("BopBop ") + BOPBOP_VERSION},
+      {"capabilities", {"time", "parameters"}},
+      {"supportedEncodings", {"json"}},
+      {"metadata", {{"version", BOPBOP_VERSION}, {"display_rate", std::to_string(context.live.rates().display)}}},
+      {"sessionId", context.session_id}}
       .dump();
 }
 
@@ -101,7 +102,8 @@ void FoxgloveServer::leave(http::StreamClient& client) {
 // Binary messages would be client publishing or service calls, neither of which is advertised.
 void FoxgloveServer::receive(http::StreamClient& client, std::string_view message, bool binary) {
   if (binary)
-    return status(client, kError, "binary messages are not taken: this server advertises neither clientPublish nor services");
+    return status(client, kError,
+                  "binary messages are not taken: this server advertises neither clientPublish nor services");
   const json parsed = json::parse(message.begin(), message.end(), nullptr, false);
   if (parsed.is_discarded()) return status(client, kError, "malformed JSON: a client message is one JSON object");
   if (!parsed.is_object() || !parsed.contains("op") || !parsed["op"].is_string())
@@ -130,8 +132,8 @@ void FoxgloveServer::subscribe(http::StreamClient& client, const json& message) 
     const auto result = hub_.subscribe(client, id, channel);
     if (result != http::ChannelHub::Subscribed::ok)
       status(client, kError,
-             "subscription " + std::to_string(id) + " to channel " + std::to_string(channel) + " refused: " +
-                 refusal(result));
+             "subscription " + std::to_string(id) + " to channel " + std::to_string(channel) +
+                 " refused: " + refusal(result));
   }
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <string>
 #include <ctime>
+#include <string>
 
 namespace bopbop::http {
 

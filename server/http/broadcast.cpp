@@ -1,6 +1,5 @@
 #include "broadcast.hpp"
 
-
 namespace bopbop::http {
 
 void Broadcast::open(StreamClient& client) {

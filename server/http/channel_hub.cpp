@@ -19,9 +19,7 @@ void put_le(Out* out, std::uint64_t value, int bytes) {
 ChannelHub::ChannelHub(StreamLoop& loop, std::uint32_t channels)
     : loop_(loop), latched_(channels), subscribers_(std::make_unique<std::atomic<int>[]>(channels)) {}
 
-void ChannelHub::join(StreamClient& client) {
-  clients_map_[&client];
-}
+void ChannelHub::join(StreamClient& client) { clients_map_[&client]; }
 
 void ChannelHub::leave(StreamClient& client) {
   const auto found = clients_map_.find(&client);

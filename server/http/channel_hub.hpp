@@ -69,7 +69,7 @@ class ChannelHub {
   StreamLoop& loop_;
   /// Streams' thread only: each client's subscriptions, and the latched channels' last messages.
   std::unordered_map<StreamClient*, std::vector<Subscription>> clients_map_;
-  std::vector<Latched> latched_;  // by channel - 1
+  std::vector<Latched> latched_;                     // by channel - 1
   std::unique_ptr<std::atomic<int>[]> subscribers_;  // by channel - 1: subscriptions, read anywhere
 };
 

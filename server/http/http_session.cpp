@@ -151,8 +151,8 @@ void HttpSession::upgrade() {
   if (!stream->subprotocols.empty() && subprotocol.empty()) {
     std::string spoken;
     for (const std::string& s : stream->subprotocols) spoken += (spoken.empty() ? "" : " or ") + s;
-    return refuse_upgrade(ApiError(400, "unsupported_subprotocol",
-                                   path + " speaks " + spoken + ": offer one in Sec-WebSocket-Protocol"));
+    return refuse_upgrade(
+        ApiError(400, "unsupported_subprotocol", path + " speaks " + spoken + ": offer one in Sec-WebSocket-Protocol"));
   }
   log_request(method_, target_, 101, Clock::now() - started_, 0);
   start_stream(*stream, std::move(subprotocol));

@@ -23,8 +23,8 @@ void fail(const beast::error_code& ec, const char* what) {
 
 }  // namespace
 
-WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, StreamService& service,
-                                   const TransportLimits& limits, ClientHandshake handshake, ConnectionSlot slot)
+WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, StreamService& service, const TransportLimits& limits,
+                                   ClientHandshake handshake, ConnectionSlot slot)
     : ws_(std::move(socket)),
       service_(service),
       limits_(limits),

@@ -46,8 +46,8 @@ struct Options {
   bool foxglove = false;
 };
 
-constexpr int kFoxgloveChannels = 7;          // /robot_description ... /bopbop/events
-constexpr std::uint32_t kFoxgloveTf = 2;      // /tf's channel id, subscribed under the same id
+constexpr int kFoxgloveChannels = 7;           // /robot_description ... /bopbop/events
+constexpr std::uint32_t kFoxgloveTf = 2;       // /tf's channel id, subscribed under the same id
 constexpr double kDisplayPeriodNs = 1e9 / 60;  // the Director's display rate
 
 Options parse(int argc, char** argv) {
@@ -122,8 +122,14 @@ nlohmann::json get_stats(const Options& o) {
 
 // A client's text message, masked with a zero mask (which leaves the payload as it is).
 std::string client_text(const std::string& payload) {
-  std::string frame = {static_cast<char>(0x81), static_cast<char>(0x80 | 126), static_cast<char>(payload.size() >> 8),
-                       static_cast<char>(payload.size() & 0xff), 0, 0, 0, 0};
+  std::string frame = {static_cast<char>(0x81),
+                       static_cast<char>(0x80 | 126),
+                       static_cast<char>(payload.size() >> 8),
+                       static_cast<char>(payload.size() & 0xff),
+                       0,
+                       0,
+                       0,
+                       0};
   return frame + payload;
 }
 
@@ -186,7 +192,8 @@ class Client {
         // The whole frame is in the buffer, and its digits end at the next ','.
         check_sequence(std::strtol(buffer_.data() + payload + kState.size(), nullptr, 10));
       }
-      if (foxglove_ && opcode == 0x2 && length >= 13 && byte(header) == 1 && little_endian(payload + 1, 4) == kFoxgloveTf) {
+      if (foxglove_ && opcode == 0x2 && length >= 13 && byte(header) == 1 &&
+          little_endian(payload + 1, 4) == kFoxgloveTf) {
         arrivals_.push_back(now);
         check_time(little_endian(payload + 5, 8));
       }
