@@ -42,6 +42,8 @@ struct Frame {
   std::array<double, 3> zmp{}, com{}, pen{};  // m, world; zmp recomputed from the simulated motion
   double power = 0.0;                         // W, required: sum |P_i q̇_i|
   JointValues joint_power{};                  // W, P_i q̇_i
+  JointValues qdd{};                          // rad/s^2, actuated order
+  std::array<double, 3> push{};               // N, world: the push acting on the trunk now, zero when none
   WalkState walk = WalkState::walking;        // walking, falling (turning over the sole's edge) or fallen
   bool tipping = false;                       // the walk has stopped: walk is falling or fallen
   double speed = 1.0;                         // the speed factor in force

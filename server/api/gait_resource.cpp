@@ -36,7 +36,7 @@ bool from_reset(const ApiRequest& request) {
   return reset;
 }
 
-// The solved gait walked from the start, now: the robot had fallen, or the client asked for it.
+// The solved gait walked from the start, now.
 ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Solution>& solved, const std::string& why) {
   Command command;
   command.kind = Command::restart;
@@ -44,19 +44,25 @@ ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Soluti
   context.live.post(command);
   json body = solved_gait_json(*solved);
   body["status"] = "walking";
+  body["steps"] = 0;
   body["applies"] = "now, from the start: " + why;
+  json message = body;
+  message["type"] = "gait";
+  message["step"] = 0;
+  message["steps_left"] = 0;
+  announce(context, message);
   return http::json_response(200, body);
 }
 
 // The solved gait planned as a change from the walk as it is, tried ahead, then posted; refused
 // with the reason (and nothing changed) when walking it ahead makes the robot fall.
-ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>& solved) {
+ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>& solved, const std::string& by) {
   const GaitChange change = plan_gait_change(context.robot, context.live.snapshot(), solved);
   if (!change.walkable) {
-    const std::string message =
-        "this change cannot be walked from the walk as it is: " + change.reason +
-        ". The walk goes on with its gait; PUT /api/gait?from=reset starts the new gait from a reset";
-    announce_error(context, "transition_refused", message);
+    const std::string message = "this change cannot be walked from the walk as it is: " + change.reason +
+                                ". The walk goes on with its gait; PUT /api/gait?from=reset starts the new gait from "
+                                "a reset";
+    announce_error(context, "transition_refused", by + " refused: " + message);
     throw ApiError(409, "transition_refused", message);
   }
   Command command;
@@ -79,31 +85,40 @@ ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>
 
 void get_gait(ApiContext& context, Call& call) { call.respond(raw_json(*context.live.gait_body())); }
 
+GaitRequest gait_request(const ApiContext& context, const json& body, bool reset) {
+  GaitRequest request;
+  request.latest = latest_gait(context);
+  request.gait = gait_from_json(body, request.latest->gait);
+  request.from_reset = reset;
+  validate(request.gait, context.robot.model.sole);
+  return request;
+}
+
+ApiResponse walk_gait(ApiContext& context, const GaitRequest& request, const std::string& by) {
+  std::shared_ptr<const Solution> solved;
+  try {
+    solved = std::make_shared<const Solution>(context.workers.solve_warm(request.gait, *request.latest));
+  } catch (const InfeasibleGait& e) {
+    announce_error(context, "infeasible", by + " refused: " + e.what());
+    throw;
+  }
+  try {
+    if (request.from_reset) return restart_with(context, solved, "as asked (from=reset)");
+    if (context.live.status().tipping) return restart_with(context, solved, "BopBop had fallen");
+    return change_to(context, solved, by);
+  } catch (const ParameterError& e) {
+    // Solved, but not walkable live (say a ZMP segment shorter than a sample): the request was well-formed.
+    throw ApiError(422, "infeasible", std::string("the solved gait cannot be walked live: ") + e.what());
+  }
+}
+
 // Partial bodies keep the fields of the latest gait accepted; the solve runs on a worker and only a
 // solved gait whose change was walked ahead reaches the Director, so a refused one leaves the walk
 // untouched. A fallen robot, or ?from=reset, starts the new gait from a reset.
 void put_gait(ApiContext& context, Call& call) {
-  const bool reset = from_reset(call.request);
-  const std::shared_ptr<const Solution> latest = latest_gait(context);
-  const GaitParameters gait = gait_from_json(http::json_body(call.request, true), latest->gait);
-  validate(gait, context.robot.model.sole);
-  context.workers.solve(call.request, call.respond, [&context, gait, latest, reset] {
-    std::shared_ptr<const Solution> solved;
-    try {
-      solved = std::make_shared<const Solution>(context.workers.solve_warm(gait, *latest));
-    } catch (const InfeasibleGait& e) {
-      announce_error(context, "infeasible", std::string("PUT /api/gait refused: ") + e.what());
-      throw;
-    }
-    try {
-      if (reset) return restart_with(context, solved, "as asked (from=reset)");
-      if (context.live.status().tipping) return restart_with(context, solved, "BopBop had fallen");
-      return change_to(context, solved);
-    } catch (const ParameterError& e) {
-      // Solved, but not walkable live (say a ZMP segment shorter than a sample): the request was well-formed.
-      throw ApiError(422, "infeasible", std::string("the solved gait cannot be walked live: ") + e.what());
-    }
-  });
+  const GaitRequest request = gait_request(context, http::json_body(call.request, true), from_reset(call.request));
+  context.workers.solve(call.request, call.respond,
+                        [&context, request] { return walk_gait(context, request, "PUT /api/gait"); });
 }
 
 }  // namespace bopbop::api

@@ -53,6 +53,7 @@ void LiveSimulation::on_frame(const Frame& frame) {
   reset_when_unwatched(frame);
   // No client, no serialisation: the loop's cost does not depend on whether anyone watches.
   if (broadcast_.has_clients()) broadcast_.send_state(writer_.state(frame));
+  if (frame_listener_) frame_listener_(frame);
 }
 
 // A new gait is taken only at a step boundary, so the status is looked at only there.

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -27,6 +28,10 @@ class LiveSimulation {
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
+
+  /// Also hands every frame to `listener`, on the loop's thread, after /ws has it (the Foxglove
+  /// stream); set before start().
+  void set_frame_listener(std::function<void(const Frame&)> listener) { frame_listener_ = std::move(listener); }
 
   void start();  ///< starts the loop's thread
   void stop();   ///< stops and joins the loop; idempotent
@@ -58,6 +63,7 @@ class LiveSimulation {
   void reset_when_unwatched(const Frame& frame);
 
   http::Broadcast& broadcast_;
+  std::function<void(const Frame&)> frame_listener_;
   Director director_;
   FrameWriter writer_;
   std::atomic<bool> stop_{false};

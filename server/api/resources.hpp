@@ -5,6 +5,12 @@
 // which method and path reach which.
 #include "context.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace bopbop::api {
 
 /// health and stats (stats_resource.cpp)
@@ -19,9 +25,31 @@ void get_openapi(ApiContext& context, Call& call);
 void get_gait(ApiContext& context, Call& call);
 void put_gait(ApiContext& context, Call& call);
 
+/// A change of the live gait asked for, checked: the gait asked for, the one it builds on, and
+/// whether it starts from a reset.
+struct GaitRequest {
+  GaitParameters gait;
+  std::shared_ptr<const Solution> latest;  // the one a waiting change ends with if there is one, else the walked
+  bool from_reset = false;                 // start the new gait from a reset instead of changing to it walking
+};
+/// The gait `body` asks for over the latest one accepted (a partial body keeps its other fields),
+/// checked as PUT /api/gait checks it; nothing changes.
+/// @throws ApiError 400 invalid_parameter or malformed_json, or ParameterError, naming the field.
+GaitRequest gait_request(const ApiContext& context, const nlohmann::json& body, bool from_reset = false);
+/// PUT /api/gait's work, on a worker thread (it solves): the gait solved (warm from the latest);
+/// then, for a robot lying fallen or a request from a reset, walked from the start at once; else
+/// planned as a change through gaits solved on the way (engine/gait_change.hpp), walked ahead, and
+/// handed to the Director; announced on /ws. `by` names the request in announcements of refusals.
+/// @throws InfeasibleGait (announced), ApiError 409 transition_refused when the change walked ahead
+///   falls (announced; nothing changes), ApiError 422 when the solved gait cannot be walked live.
+ApiResponse walk_gait(ApiContext& context, const GaitRequest& request, const std::string& by);
+
 /// the live simulation (sim_resource.cpp)
 void get_sim(ApiContext& context, Call& call);
 void put_sim(ApiContext& context, Call& call);
+/// The Director's commands for PUT /api/sim's body {"paused", "speed"}, checked; nothing is posted.
+/// @throws ApiError 400 invalid_parameter naming the field.
+std::vector<Command> sim_commands(const nlohmann::json& body);
 void post_reset(ApiContext& context, Call& call);
 void post_push(ApiContext& context, Call& call);
 
