@@ -66,7 +66,7 @@ const char* refusal(http::ChannelHub::Subscribed result) {
 }  // namespace
 
 FoxgloveServer::FoxgloveServer(ApiContext& context, const http::AccessPolicy& access, http::StreamLoop& loop,
-                               http::StreamCounters& counters, std::string urdf)
+                               http::StreamCounters& counters, const std::string& urdf)
     : context_(context),
       access_(access),
       loop_(loop),
@@ -200,7 +200,7 @@ void FoxgloveServer::set_parameters(http::StreamClient& client, const json& mess
   auto respond = [this, client = &client, serial, id, accepted](http::ApiResponse response) {
     loop_.post([this, client, serial, id, accepted, response = std::move(response)]() mutable {
       const auto found = serials_.find(client);
-      if (found != serials_.end() && found->second == serial) answer(*client, id, std::move(response), accepted);
+      if (found != serials_.end() && found->second == serial) answer(*client, id, response, accepted);
     });
   };
   try {

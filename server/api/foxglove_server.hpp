@@ -30,7 +30,7 @@ class FoxgloveServer : public http::StreamService {
   /// Serves `context`'s live walk on `loop`'s thread, counting in `counters`; `urdf` is the
   /// robot's URDF text. Every argument must outlive the server's use.
   FoxgloveServer(ApiContext& context, const http::AccessPolicy& access, http::StreamLoop& loop,
-                 http::StreamCounters& counters, std::string urdf);
+                 http::StreamCounters& counters, const std::string& urdf);
 
   /// The subprotocols it speaks, in the order it prefers them when a client offers both.
   static const std::vector<std::string>& subprotocols();

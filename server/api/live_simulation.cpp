@@ -21,8 +21,12 @@ nlohmann::json solved_gait_json(const Solution& solution) {
 }
 
 LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
-                               DirectorRates rates)
-    : broadcast_(broadcast), director_(robot, gait, rates), writer_(robot.model), walked_(std::move(gait)) {}
+                               std::chrono::seconds auto_reset, DirectorRates rates)
+    : broadcast_(broadcast),
+      director_(robot, gait, rates),
+      writer_(robot.model),
+      walked_(std::move(gait)),
+      auto_reset_(auto_reset) {}
 
 LiveSimulation::~LiveSimulation() { stop(); }
 
@@ -78,7 +82,7 @@ void LiveSimulation::announce_fall() {
   broadcast_.send_event(message.dump());
 }
 
-// A fallen walk nobody watches resets itself after kAutoReset, so that the next visitor finds
+// A fallen walk nobody watches resets itself after auto_reset_, so that the next visitor finds
 // BopBop walking. The count starts when the walk has fallen and no client is connected.
 void LiveSimulation::reset_when_unwatched(const Frame& frame) {
   using Clock = std::chrono::steady_clock;
@@ -88,7 +92,7 @@ void LiveSimulation::reset_when_unwatched(const Frame& frame) {
   }
   const Clock::rep now = Clock::now().time_since_epoch().count();
   if (unwatched_since_ == 0) unwatched_since_ = now;
-  if (Clock::duration(now - unwatched_since_) < kAutoReset) return;
+  if (Clock::duration(now - unwatched_since_) < auto_reset_) return;
   unwatched_since_ = 0;
   Command reset;
   reset.kind = Command::reset;
@@ -99,7 +103,7 @@ std::optional<double> LiveSimulation::auto_reset_in() const {
   using Clock = std::chrono::steady_clock;
   const Clock::rep since = unwatched_since_.load();
   if (since == 0) return std::nullopt;
-  const Clock::duration left = kAutoReset - Clock::duration(Clock::now().time_since_epoch().count() - since);
+  const Clock::duration left = auto_reset_ - Clock::duration(Clock::now().time_since_epoch().count() - since);
   return std::max(0.0, std::chrono::duration<double>(left).count());
 }
 

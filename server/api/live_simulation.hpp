@@ -21,10 +21,14 @@ namespace bopbop::api {
 
 class LiveSimulation {
  public:
-  /// The Director for `gait` (solved) on `robot` (which must outlive it), not yet running.
+  /// How long a fallen walk waits with no client before it resets itself, by default.
+  static constexpr std::chrono::seconds kAutoReset{10};
+
+  /// The Director for `gait` (solved) on `robot` (which must outlive it), not yet running; a fallen
+  /// walk nobody watches for `auto_reset` resets itself.
   /// @throws ParameterError for rates out of range or a gait it cannot walk (Director's).
   LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
-                 DirectorRates rates = {});
+                 std::chrono::seconds auto_reset = kAutoReset, DirectorRates rates = {});
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
@@ -50,11 +54,9 @@ class LiveSimulation {
   /// that endpoint is the one scripts poll.
   std::shared_ptr<const std::string> gait_body() const;
 
-  /// Seconds until a fallen walk that no client watches resets itself (kAutoReset after the last
+  /// Seconds until a fallen walk that no client watches resets itself (auto_reset after the last
   /// client left or the fall, whichever is later); none while it walks or someone watches.
   std::optional<double> auto_reset_in() const;
-  /// How long a fallen walk waits with no client before it resets itself.
-  static constexpr std::chrono::seconds kAutoReset{10};
 
  private:
   void on_frame(const Frame& frame);
@@ -72,6 +74,7 @@ class LiveSimulation {
   long last_step_ = 0;                        // loop thread only
   std::shared_ptr<const Solution> walked_;    // loop thread only: the gait last announced as walked
   WalkState last_walk_ = WalkState::walking;  // loop thread only
+  const std::chrono::seconds auto_reset_;
   // Since when a fallen walk has had no client (steady clock's count; 0: not counting).
   std::atomic<std::chrono::steady_clock::rep> unwatched_since_{0};
 

@@ -47,6 +47,7 @@ struct ServeOptions {
   int max_connections = 0;
   int threads = 1;  // I/O threads
   std::chrono::seconds idle{30};
+  std::chrono::seconds auto_reset = LiveSimulation::kAutoReset;  // a fallen walk nobody watches starts again
   AccessPolicy access;
   std::string urdf;  // the robot's URDF text, for Foxglove's /robot_description
 };
@@ -85,7 +86,7 @@ struct Server {
         access(options.access),
         robot(std::move(robot_in)),
         broadcast(streams),
-        live(robot, initial_gait(robot), broadcast),
+        live(robot, initial_gait(robot), broadcast, options.auto_reset),
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         presets(options.data, api_limits.presets),
         web(options.web),
@@ -230,6 +231,7 @@ ServeOptions options_of(const Arguments& args) {
   options.threads = args.has("threads") ? args.integer("threads", 1, 64)
                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.idle = std::chrono::seconds(args.integer("idle-timeout", 1, 3600));
+  options.auto_reset = std::chrono::seconds(args.integer("auto-reset", 1, 86400));
   options.access.token = args.has("token") ? args.text("token") : env_token();
   if (!options.access.token.empty() && !token_well_formed(options.access.token))
     throw UsageError("--token (or BOPBOP_TOKEN) must be 8 to 256 visible ASCII characters without spaces");
@@ -276,6 +278,8 @@ SubcommandEntry serve_subcommand() {
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
             {"threads", "N", "threads serving connections (1 to 64)", "one per core"},
+            {"auto-reset", "S (seconds)",
+             "a fallen walk that no client watches for this long starts again by itself (1 to 86400)", "10"},
             {"idle-timeout", "S (seconds)",
              "an HTTP client silent, or slow to send a request or read an answer, for this long is closed; a "
              "WebSocket client answering no ping too (1 to 3600)",
