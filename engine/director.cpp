@@ -122,8 +122,10 @@ struct Director::Impl {
   Modules modules;  // the Motion Coordinator and BopBop World, with their watches
   Mailbox mailbox;
 
-  // The Drawer's watch, display periods since the start or the last reset: watch = cycles / rate.
-  long drawer_watch = 0;
+  // The Drawer's watch, the simulated time it shows in display periods since the start or the
+  // last reset: each tick adds the speed factor (simulated s = drawer_watch / display).
+  double drawer_watch = 0.0;
+  std::vector<std::function<void()>> taken;  // this tick's commands' callbacks
   bool paused = false;
   double speed = 1.0;
   Frame frame;
@@ -147,6 +149,7 @@ void Director::Impl::take_mail() {
 
 void Director::Impl::execute(const Command& c) {
   ++producer.commands;
+  if (c.taken) taken.push_back(c.taken);
   switch (c.kind) {
     case Command::set_gait:
       motion().set_gait(c.plan);  // taken at the next step boundary
@@ -177,7 +180,7 @@ void Director::Impl::count_solve(const Solution& gait) {
 }
 
 void Director::Impl::restart_watches() {
-  drawer_watch = 0;
+  drawer_watch = 0.0;
   modules.restart_watches();
   frames = 0;
 }
@@ -187,7 +190,7 @@ void Director::Impl::restart_watches() {
 // motion's and the world's cycles (s).
 std::array<double, 2> Director::Impl::run_modules() {
   const double t0 = wall_seconds();
-  if (!paused) ++drawer_watch;
+  if (!paused) drawer_watch += speed;
   producer.motion.cycles += modules.run_motion(drawer_watch);
   const double t1 = wall_seconds();
   producer.world.cycles += modules.run_world(drawer_watch);
@@ -227,7 +230,7 @@ void Director::Impl::draw() {
 }
 
 void Director::Impl::publish() {
-  producer.drawer.watch = static_cast<double>(drawer_watch) / rates.display;
+  producer.drawer.watch = drawer_watch / rates.display;
   producer.motion.watch = static_cast<double>(modules.motion_watch()) / rates.motion;
   producer.world.watch = static_cast<double>(modules.world_watch()) / rates.world;
   std::lock_guard<std::mutex> lock(shared_mutex);
@@ -276,6 +279,8 @@ const Frame& Director::tick() {
   loop.producer.world.cpu_seconds += world;
   loop.producer.drawer.cpu_seconds += std::max(0.0, cpu - motion - world);
   loop.publish();
+  for (const auto& callback : loop.taken) callback();  // status() shows them now
+  loop.taken.clear();
   return loop.frame;
 }
 
@@ -285,9 +290,8 @@ void Director::run(const std::atomic<bool>& stop, const std::function<void(const
   while (!stop.load()) {
     const Frame& f = tick();
     if (on_frame) on_frame(f);
-    // One display period of simulated time takes 1 / (display * speed) of wall time.
-    deadline += std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(1.0 / (impl_->rates.display * impl_->speed)));
+    // A display period of wall time, whatever the speed: the frame rate a viewer sees.
+    deadline += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / impl_->rates.display));
     const Clock::time_point now = Clock::now();
     if (now > deadline) {  // late: counted, and the schedule restarts from now rather than catching up
       std::lock_guard<std::mutex> lock(impl_->shared_mutex);

@@ -53,7 +53,7 @@ struct Frame {
 /// A copy of the walk taken between two ticks: the modules under their watches, and the Drawer's.
 struct Snapshot {
   Modules modules;
-  long drawer_watch = 0;  // display periods since the start or the last reset
+  double drawer_watch = 0.0;  // simulated display periods since the start or the last reset (s × display rate)
 };
 
 /// Commands of the mailbox (the Writer's texts). Pause, reset, restart and snapshot are urgent:
@@ -70,6 +70,10 @@ struct Command {
   std::array<double, 3> force{};                        // push: N, world frame, on the trunk's mass centre
   double duration = 0.0;                                // push: s
   std::shared_ptr<std::promise<Snapshot>> snapshot_of;  // snapshot: fulfilled at the next tick
+  /// Any kind, optional: called on the loop's thread at the end of the tick that took the
+  /// command, once status() shows what it did (a REST answer is sent from it, so that the next
+  /// read sees its own write). Keep it short: it runs inside the tick.
+  std::function<void()> taken;
   /// True for pause, reset, restart and snapshot.
   bool urgent() const { return kind == pause || kind == reset || kind == restart || kind == snapshot; }
 };
@@ -132,14 +136,18 @@ class Director {
   /// @throws MailboxFull when the mailbox holds kMailboxCapacity commands.
   void post(Command command);
 
-  /// One display tick: take the mailbox, advance the Drawer's watch by 1/display, run the motion
-  /// and the world until their watches catch up, and return the frame. Deterministic: no clock.
-  /// The loop thread only. Throws no engine error (post() has checked the commands).
+  /// One display tick: take the mailbox, advance the Drawer's watch by speed / display of
+  /// simulated time (none while paused), run the motion and the world until their watches catch
+  /// up, and return the frame, then call the `taken` callbacks of the commands it took.
+  /// Deterministic: no clock. The loop thread only. Throws no engine error (post() has checked
+  /// the commands).
   const Frame& tick();
 
   /// Real-time loop until `stop` is set: tick(), hand the frame to `on_frame`, then sleep to the
-  /// tick's deadline (wall clock, scaled by the speed factor); a late tick counts an overrun and
-  /// the schedule moves on instead of stretching silently. What `on_frame` throws propagates.
+  /// tick's deadline, 1 / display of wall time after the last whatever the speed (the display
+  /// rate is a wall-clock rate; the speed sets how much simulated time a frame moves on); a late
+  /// tick counts an overrun and the schedule moves on instead of stretching silently. What
+  /// `on_frame` throws propagates.
   void run(const std::atomic<bool>& stop, const std::function<void(const Frame&)>& on_frame);
 
   /// A snapshot of the walk's state, refreshed at each tick; any thread.

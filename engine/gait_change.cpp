@@ -106,7 +106,7 @@ GaitChange plan_gait_change(const Robot& robot, const Snapshot& now, std::shared
   motion.set_gait(change.plan);
   const long last_step = motion.step() + static_cast<long>(change.plan.size()) + settings.steps_after;
   const double start = motion.time();
-  for (long drawer = ahead.drawer_watch + 1; motion.step() < last_step && !motion.fallen(); ++drawer) {
+  for (double drawer = ahead.drawer_watch + 1.0; motion.step() < last_step && !motion.fallen(); drawer += 1.0) {
     ahead.modules.run_motion(drawer);
     ahead.modules.run_world(drawer);
   }

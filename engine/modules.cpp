@@ -23,18 +23,16 @@ Modules::Modules(const Model& model, const World& world, std::shared_ptr<const S
                  const DirectorRates& rates, Control control)
     : world_(world), rates_(rates), motion_(model, world, std::move(gait), motion_settings(rates, control)) {}
 
-long Modules::run_motion(long drawer_watch) {
-  const double drawer = static_cast<double>(drawer_watch);
+long Modules::run_motion(double drawer_watch) {
   long cycles = 0;
-  for (; static_cast<double>(motion_watch_) * rates_.display < drawer * rates_.motion; ++motion_watch_, ++cycles)
+  for (; static_cast<double>(motion_watch_) * rates_.display < drawer_watch * rates_.motion; ++motion_watch_, ++cycles)
     motion_.cycle();
   return cycles;
 }
 
-long Modules::run_world(long drawer_watch) {
-  const double drawer = static_cast<double>(drawer_watch);
+long Modules::run_world(double drawer_watch) {
   long cycles = 0;
-  for (; static_cast<double>(world_watch_) * rates_.display < drawer * rates_.world; ++world_watch_, ++cycles)
+  for (; static_cast<double>(world_watch_) * rates_.display < drawer_watch * rates_.world; ++world_watch_, ++cycles)
     world_cycle();
   return cycles;
 }

@@ -24,14 +24,15 @@ class Modules {
   Modules(const Model& model, const World& world, std::shared_ptr<const Solution> gait, const DirectorRates& rates,
           Control control);
 
-  /// Motion cycles until the Motion Coordinator's watch is at or past `drawer_watch` display
-  /// periods. Watches compare as cycles_m / rate_m >= cycles_d / rate_d, cross-multiplied: exact in
-  /// doubles for integer rates, so that each simulated second holds exactly `rate` cycles. Returns
+  /// Motion cycles until the Motion Coordinator's watch is at or past `drawer_watch`, the
+  /// simulated time the Drawer shows in display periods (s × display rate). Watches compare as
+  /// cycles_m / rate_m >= drawer_watch / rate_d, cross-multiplied: exact in doubles for integer
+  /// rates and whole periods, so that each simulated second holds exactly `rate` cycles. Returns
   /// the cycles run.
-  long run_motion(long drawer_watch);
+  long run_motion(double drawer_watch);
   /// BopBop World's cycles likewise: the ground under both soles; a swing foot deeper in the
   /// ground than kStumbleDepth has struck it, and the walk stops there. Returns the cycles run.
-  long run_world(long drawer_watch);
+  long run_world(double drawer_watch);
   /// Both watches back to 0 (after a reset or a restart of the walk).
   void restart_watches();
 

@@ -41,7 +41,7 @@ ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Soluti
   Command command;
   command.kind = Command::restart;
   command.plan = {solved};
-  context.live.post(command);
+  context.live.apply(command);
   json body = solved_gait_json(*solved);
   body["status"] = "walking";
   body["steps"] = 0;
@@ -68,7 +68,7 @@ ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>
   Command command;
   command.kind = Command::set_gait;
   command.plan = change.plan;
-  context.live.post(command);
+  context.live.apply(command);
   json body = solved_gait_json(*solved);
   body["status"] = "pending";
   body["steps"] = change.plan.size();

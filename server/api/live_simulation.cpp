@@ -107,6 +107,16 @@ std::optional<double> LiveSimulation::auto_reset_in() const {
   return std::max(0.0, std::chrono::duration<double>(left).count());
 }
 
+void LiveSimulation::apply(Command command) {
+  auto taken = std::make_shared<std::promise<void>>();
+  std::future<void> done = taken->get_future();
+  command.taken = [taken] { taken->set_value(); };
+  director_.post(std::move(command));
+  if (done.wait_for(kTakeWithin) != std::future_status::ready)
+    throw std::runtime_error("the live loop did not take the command within " + std::to_string(kTakeWithin.count()) +
+                             " s");
+}
+
 Snapshot LiveSimulation::snapshot() {
   Command command;
   command.kind = Command::snapshot;

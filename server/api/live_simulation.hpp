@@ -42,6 +42,13 @@ class LiveSimulation {
 
   /// To the Director's mailbox. @throws ParameterError naming the field of a bad value, MailboxFull.
   void post(Command command) { director_.post(std::move(command)); }
+  /// post(), then waits until the loop has taken the command and status() shows it (a tick, a
+  /// display period at most behind the mailbox's other commands): what a worker answering a
+  /// change calls, so that its client's next read sees the change.
+  /// @throws what post() throws; std::runtime_error when the loop does not take it within kTakeWithin.
+  void apply(Command command);
+  /// How long apply() waits for the loop.
+  static constexpr std::chrono::seconds kTakeWithin{5};
   SimStatus status() const { return director_.status(); }
   ProducerStats stats() const { return director_.stats(); }
   const DirectorRates& rates() const { return director_.rates(); }

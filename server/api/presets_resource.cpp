@@ -9,11 +9,25 @@ namespace bopbop::api {
 
 using nlohmann::json;
 
-void list_presets(ApiContext& context, Call& call) {
+namespace {
+
+// {"presets": [{"name", "gait"}, ...]} sorted by name: GET /api/presets' body and the event's list.
+json preset_list(const PresetStore& store) {
   json presets = json::array();
-  for (const auto& [name, gait] : context.presets.list())
-    presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
-  call.respond(http::json_response(200, {{"presets", presets}}));
+  for (const auto& [name, gait] : store.list()) presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
+  return presets;
+}
+
+// Tells every WebSocket client that the list changed (after it has, on disk), so that pages
+// follow each other's saves: {"type": "presets", "presets": [...]}.
+void announce_presets(ApiContext& context) {
+  context.broadcast.send_event(json{{"type", "presets"}, {"presets", preset_list(context.presets)}}.dump());
+}
+
+}  // namespace
+
+void list_presets(ApiContext& context, Call& call) {
+  call.respond(http::json_response(200, {{"presets", preset_list(context.presets)}}));
 }
 
 void get_preset(ApiContext& context, Call& call) {
@@ -32,6 +46,7 @@ void put_preset(ApiContext& context, Call& call) {
   validate(gait, context.robot.model.sole);
   context.workers.run(call.request, call.respond, [&context, name, gait] {
     const bool created = context.presets.put(name, gait);
+    announce_presets(context);
     ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
     if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
     return response;
@@ -43,6 +58,7 @@ void delete_preset(ApiContext& context, Call& call) {
   PresetStore::check_name(name);
   context.workers.run(call.request, call.respond, [&context, name] {
     if (!context.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
+    announce_presets(context);
     ApiResponse response;
     response.status = 204;
     response.content_type.clear();

@@ -5,6 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <vector>
 
 namespace bopbop::api {
 
@@ -28,9 +31,21 @@ json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
           {"pending_steps", s.plan_steps}};
 }
 
-// 202: the command is in the Director's mailbox and applies at its next display tick.
-ApiResponse accepted(const json& command) {
-  return http::json_response(202, {{"accepted", command}, {"applies", "at the next display tick"}});
+// Posts `commands` and answers 200 once the loop has taken every one of them (at its next display
+// tick), with the walk's state then: a read after the answer sees the change (read your writes).
+// No thread waits: the last command taken sends the answer from the loop's thread.
+void apply_then_answer(ApiContext& context, Call& call, std::vector<Command> commands, const json& applied) {
+  auto left = std::make_shared<std::atomic<std::size_t>>(commands.size());
+  const http::Responder respond = call.respond;
+  LiveSimulation& live = context.live;
+  for (Command& command : commands) {
+    command.taken = [left, respond, applied, &live] {
+      if (--*left == 0)
+        respond(
+            http::json_response(200, {{"applied", applied}, {"sim", sim_json(live.status(), live.auto_reset_in())}}));
+    };
+    live.post(std::move(command));
+  }
 }
 
 }  // namespace
@@ -61,8 +76,7 @@ std::vector<Command> sim_commands(const json& body) {
 
 void put_sim(ApiContext& context, Call& call) {
   const json body = http::json_body(call.request, true);
-  for (const Command& command : sim_commands(body)) context.live.post(command);
-  call.respond(accepted(body));
+  apply_then_answer(context, call, sim_commands(body), body);
 }
 
 void post_reset(ApiContext& context, Call& call) {
@@ -70,8 +84,7 @@ void post_reset(ApiContext& context, Call& call) {
   if (!body.is_null()) only_fields(body, {});
   Command command;
   command.kind = Command::reset;
-  context.live.post(command);
-  call.respond(accepted("reset"));
+  apply_then_answer(context, call, {command}, "reset");
 }
 
 void post_push(ApiContext& context, Call& call) {
@@ -86,8 +99,7 @@ void post_push(ApiContext& context, Call& call) {
   command.kind = Command::push;
   for (std::size_t i = 0; i < 3; ++i) command.force[i] = finite_number(force[i], "force");
   command.duration = finite_number(body.at("duration"), "duration");
-  context.live.post(command);  // the Director checks the magnitudes: ParameterError naming the field
-  call.respond(accepted(body));
+  apply_then_answer(context, call, {command}, body);  // post() checks the magnitudes: ParameterError naming the field
 }
 
 }  // namespace bopbop::api

@@ -125,25 +125,53 @@ class Rest(ServerTestCase):
         self.assertEqual(status, 200)
         for key in ("paused", "speed", "step", "support_foot", "time"):
             self.assertIn(key, sim)
-        self.assertEqual(self.server.json("PUT", "/api/sim", {"paused": True})[0], 202)
-        time.sleep(0.2)
+        # Each change is answered once applied, with the state then; the next read shows it.
+        status, answer = self.server.json("PUT", "/api/sim", {"paused": True})
+        self.assertEqual(status, 200, answer)
+        self.assertEqual(answer["applied"], {"paused": True})
+        self.assertTrue(answer["sim"]["paused"])
         _, paused = self.server.json("GET", "/api/sim")
         self.assertTrue(paused["paused"])
         time.sleep(0.2)
         _, still = self.server.json("GET", "/api/sim")
         self.assertEqual(still["time"], paused["time"])
-        self.assertEqual(self.server.json("PUT", "/api/sim", {"paused": False, "speed": 2})[0], 202)
-        time.sleep(0.2)
+        self.assertEqual(self.server.json("PUT", "/api/sim", {"paused": False, "speed": 2})[0], 200)
         _, running = self.server.json("GET", "/api/sim")
         self.assertFalse(running["paused"])
         self.assertEqual(running["speed"], 2)
-        self.assertEqual(self.server.json("PUT", "/api/sim", {"speed": 1})[0], 202)
-        self.assertEqual(self.server.json("POST", "/api/sim/reset")[0], 202)
         time.sleep(0.2)
+        _, later = self.server.json("GET", "/api/sim")
+        self.assertGreater(later["time"], running["time"])
+        self.assertEqual(self.server.json("PUT", "/api/sim", {"speed": 1})[0], 200)
+        status, answer = self.server.json("POST", "/api/sim/reset")
+        self.assertEqual(status, 200, answer)
+        self.assertEqual(answer["applied"], "reset")
         _, reset = self.server.json("GET", "/api/sim")
-        self.assertLess(reset["time"], running["time"])
+        self.assertLess(reset["time"], later["time"])
         status, body = self.server.json("POST", "/api/sim/push", {"force": [5, 0, 0], "duration": 0.1})
-        self.assertEqual(status, 202, body)
+        self.assertEqual(status, 200, body)
+
+    def test_a_change_is_seen_by_the_next_read_on_a_fresh_connection(self):
+        """Read your writes (issue 13): after a 2xx answer to a change, a GET on another
+        connection never shows the state before it."""
+        for k in range(150):
+            speed = 1 + (k % 2)
+            self.assertEqual(self.server.json("PUT", "/api/sim", {"speed": speed})[0], 200)
+            self.assertEqual(self.server.json("GET", "/api/sim")[1]["speed"], speed, "round %d" % k)
+        for k in range(20):
+            length = 0.2 + 0.01 * (k % 2)
+            status, answer = self.server.json("PUT", "/api/gait", {"step_length": length})
+            self.assertEqual(status, 200, answer)
+            gait = self.server.json("GET", "/api/gait")[1]
+            shown = (gait["pending"] or gait)["gait"]["step_length"]
+            self.assertEqual(shown, length, "round %d: the gait read after the PUT" % k)
+        name = "read-back"
+        for k in range(50):
+            period = 0.6 + 0.1 * (k % 2)
+            self.assertIn(self.server.json("PUT", "/api/presets/" + name, {"step_period": period})[0], (200, 201))
+            self.assertEqual(self.server.json("GET", "/api/presets/" + name)[1]["gait"]["step_period"], period)
+        self.assertEqual(self.server.request("DELETE", "/api/presets/" + name)[0], 204)
+        self.assertEqual(self.server.json("GET", "/api/presets/" + name)[0], 404)
 
     def test_stats(self):
         status, stats = self.server.json("GET", "/api/stats")

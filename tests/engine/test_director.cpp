@@ -223,9 +223,9 @@ TEST(Director, UrgentCommandsOvertakeNormalOnes) {
   d.post(speed(0.5));
   d.post(make(Command::reset));
   const Frame& f = d.tick();
-  EXPECT_EQ(f.index, 0);  // back to the start...
-  EXPECT_NEAR(f.time, kFirstFrameTime, 1e-12);
-  EXPECT_EQ(f.speed, 0.5);  // ...and then the speed
+  EXPECT_EQ(f.index, 0);              // back to the start...
+  EXPECT_EQ(f.speed, 0.5);            // ...and then the speed, in force for this first frame:
+  EXPECT_NEAR(f.time, 0.009, 1e-12);  // s: ceil(0.5 × 1000 / 60) / 1000, half a display period of motion
 }
 
 TEST(Director, PauseHoldsTheWatchesWhileFramesGoOn) {
@@ -334,25 +334,64 @@ TEST(Director, ASmallPushIsRecovered) {
 
 // ---- pacing and the Producer --------------------------------------------------------------------
 
-TEST(Director, RunPacesTicksByTheWallClockTimesTheSpeed) {
+// The display rate is a wall-clock rate (issue 13): frames go out at it whatever the speed, and
+// the speed sets how much simulated time each frame moves on, speed / display.
+TEST(Director, RunPacesTicksByTheWallClockWhateverTheSpeed) {
   DirectorRates rates;
-  rates.display = 50.0;           // Hz: a tick is 0.02 s of simulated time
-  constexpr double kSpeed = 4.0;  // the fastest factor (kSpeedFactor): 0.005 s of wall time per tick
-  Director d(robot(), reference_gait(), rates);
-  d.post(speed(kSpeed));
-  std::atomic<bool> stop{false};
-  long frames = 0;
-  const auto start = std::chrono::steady_clock::now();
-  std::thread loop([&] { d.run(stop, [&](const Frame&) { ++frames; }); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  stop = true;
-  loop.join();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double expected = wall * rates.display * kSpeed;  // 200 ticks per second of wall time
-  EXPECT_GT(frames, 0.6 * expected);
-  EXPECT_LT(frames, 1.1 * expected + 2);
-  // Simulated time per tick is fixed, 1 / 50 Hz, within one tick.
-  EXPECT_NEAR(d.status().time, 0.02 * static_cast<double>(frames), 0.02);
+  rates.display = 50.0;  // Hz: a tick every 0.02 s of wall time
+  for (const double speed_factor : {0.25, 4.0}) {
+    Director d(robot(), reference_gait(), rates);
+    d.post(speed(speed_factor));
+    std::atomic<bool> stop{false};
+    long frames = 0;
+    const auto start = std::chrono::steady_clock::now();
+    std::thread loop([&] { d.run(stop, [&](const Frame&) { ++frames; }); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    stop = true;
+    loop.join();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double expected = wall * rates.display;  // 50 ticks per second of wall time at any speed
+    EXPECT_GT(frames, 0.6 * expected) << "speed " << speed_factor;
+    EXPECT_LT(frames, 1.1 * expected + 2) << "speed " << speed_factor;
+    // Simulated time per tick is speed / display, within a tick (the first tick takes the speed).
+    const double per_tick = speed_factor / rates.display;
+    EXPECT_NEAR(d.status().time, per_tick * static_cast<double>(frames), per_tick + 1.0 / rates.display)
+        << "speed " << speed_factor;
+  }
+}
+
+// tick() alone (no clock): each tick moves the walk on by speed / display of simulated time.
+TEST(Director, ATickMovesTheWalkOnBySpeedOverDisplay) {
+  const DirectorRates rates;  // 60 Hz display, 1000 Hz motion
+  for (const double speed_factor : {0.1, 0.25, 1.0, 4.0}) {
+    Director d(robot(), reference_gait(), rates);
+    d.post(speed(speed_factor));
+    constexpr int kTicks = 120;
+    for (int k = 0; k < kTicks; ++k) d.tick();
+    const double shown = speed_factor * kTicks / rates.display;  // s, the Drawer's watch
+    EXPECT_GE(d.status().time, shown - 1e-9) << "speed " << speed_factor;
+    EXPECT_LT(d.status().time, shown + 1.0 / rates.motion + 1e-9) << "speed " << speed_factor;
+  }
+}
+
+// A command's `taken` callback is called by the tick that took it, when status() already shows it.
+TEST(Director, TakenIsCalledOnceTheStatusShowsTheCommand) {
+  Director d(robot(), reference_gait());
+  Command pause = make(Command::pause);
+  int calls = 0;
+  bool paused_when_called = false;
+  pause.taken = [&] {
+    ++calls;
+    paused_when_called = d.status().paused;
+  };
+  d.post(pause);
+  EXPECT_FALSE(d.status().paused);
+  EXPECT_EQ(calls, 0);
+  d.tick();
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(paused_when_called);
+  d.tick();
+  EXPECT_EQ(calls, 1);
 }
 
 TEST(Director, ALateTickIsAnOverrunAndTheScheduleMovesOn) {

@@ -270,14 +270,14 @@ describe('the Foxglove endpoint', () => {
     try {
       await session.serverInfo;
       await until(() => session.times.length > 5, { message: 'time messages' });
-      assert.equal((await api(server, 'PUT', '/api/sim', { paused: true })).status, 202);
+      assert.equal((await api(server, 'PUT', '/api/sim', { paused: true })).status, 200);
       await sleep(300);
       const paused = session.times.length;
       await sleep(500);
       const still = session.times.slice(paused);
       assert.ok(still.length > 10, 'time messages keep coming while paused');
       assert.ok(still.every((t) => t === still[0]), 'the clock moved while paused');
-      assert.equal((await api(server, 'PUT', '/api/sim', { paused: false })).status, 202);
+      assert.equal((await api(server, 'PUT', '/api/sim', { paused: false })).status, 200);
       await until(() => session.times.at(-1) > still[0], { message: 'the clock to go on' });
     } finally {
       await api(server, 'PUT', '/api/sim', { paused: false });
