@@ -28,7 +28,7 @@ add_library(bopbop_api STATIC
   api/router.cpp api/request_fields.cpp api/error_answers.cpp api/workers.cpp api/openapi.cpp
   api/gait_resource.cpp api/sim_resource.cpp api/solve_resource.cpp api/sweeps_resource.cpp
   api/presets_resource.cpp api/figures_resource.cpp api/stats_resource.cpp api/model_resource.cpp
-  api/frame_json.cpp api/json_appender.cpp api/live_simulation.cpp api/preset_store.cpp api/sweep_jobs.cpp
+  api/frame_json.cpp api/json_appender.cpp api/live_simulation.cpp api/preset_store.cpp api/preview_clients.cpp api/sweep_jobs.cpp
   api/foxglove_channels.cpp api/foxglove_messages.cpp api/foxglove_parameters.cpp api/foxglove_server.cpp)
 target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study PRIVATE bopbop_warnings)

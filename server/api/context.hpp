@@ -4,6 +4,7 @@
 #include "api_limits.hpp"
 #include "live_simulation.hpp"
 #include "preset_store.hpp"
+#include "preview_clients.hpp"
 #include "sweep_jobs.hpp"
 #include "workers.hpp"
 
@@ -40,6 +41,7 @@ struct ApiContext {
   std::string model_body;                    // GET /api/model, serialised once
   std::string openapi_body;                  // GET /api/openapi.json, made by the Router from its table
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  PreviewClients previews{};  // POST /api/solve?client=ID: each client's newest preview
 
   double uptime() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); }
 };

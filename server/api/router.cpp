@@ -56,8 +56,9 @@ Router::Router(ApiContext& context) : context_(context) {
        "it from a reset; so does a fallen robot)",
        "GaitParameters", "SolvedGait", 200, {400, 409, 413, 415, 422, 429}},
       {"POST", "/api/solve", post_solve,
-       "Solve a gait (stateless); Accept: text/csv for CSV; ?rate=HZ (10 to 5000, default 250)",
-       "GaitParameters", "Solution", 200, {400, 413, 415, 422, 429}, false},
+       "Solve a gait (stateless); Accept: text/csv for CSV; ?rate=HZ (10 to 5000, default 250); "
+       "?client=ID for a preview: warm from the walked gait, 409 superseded once a newer one of ID came",
+       "GaitParameters", "Solution", 200, {400, 409, 413, 415, 422, 429}, false},
       {"POST", "/api/sweeps", post_sweep,
        "Start a sweep job over step_period or step_length", "SweepRequest", "SweepStarted", 202, {400, 413, 415, 429}},
       {"GET", "/api/sweeps", list_sweeps,

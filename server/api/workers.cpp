@@ -15,8 +15,7 @@ Solution Workers::timed_solve(const GaitParameters& gait, const SolveOptions& op
   return solution;
 }
 
-Solution Workers::solve_warm(const GaitParameters& gait, const Solution& neighbour) {
-  SolveOptions options;
+Solution Workers::solve_warm(const GaitParameters& gait, const Solution& neighbour, SolveOptions options) {
   options.warm_start = &neighbour;
   try {
     return timed_solve(gait, options);

@@ -31,8 +31,9 @@ class Workers {
 
   /// solve_gait, counted and timed for /api/stats. Throws what solve_gait throws.
   Solution timed_solve(const GaitParameters& gait, const SolveOptions& options);
-  /// From `neighbour` first (a small change converges in a few iterations), cold if that fails.
-  Solution solve_warm(const GaitParameters& gait, const Solution& neighbour);
+  /// From `neighbour` first (a small change converges in a few iterations), cold if that fails;
+  /// `options` as timed_solve's (its warm start is set here).
+  Solution solve_warm(const GaitParameters& gait, const Solution& neighbour, SolveOptions options = {});
 
   long solves() const { return solves_.load(); }
   int waiting() const { return waiting_.load(); }
