@@ -9,6 +9,15 @@ namespace bopbop::api {
 
 using nlohmann::json;
 
+namespace {
+
+// Every page's list follows a change made by any client: {"type": "presets", "change", "name"}.
+void announce(ApiContext& context, const char* change, const std::string& name) {
+  context.broadcast.send_event(json{{"type", "presets"}, {"change", change}, {"name", name}}.dump());
+}
+
+}  // namespace
+
 void list_presets(ApiContext& context, Call& call) {
   json presets = json::array();
   for (const auto& [name, gait] : context.presets.list())
@@ -32,6 +41,7 @@ void put_preset(ApiContext& context, Call& call) {
   validate(gait, context.robot.model.sole);
   context.workers.run(call.request, call.respond, [&context, name, gait] {
     const bool created = context.presets.put(name, gait);
+    announce(context, "saved", name);
     ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
     if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
     return response;
@@ -43,6 +53,7 @@ void delete_preset(ApiContext& context, Call& call) {
   PresetStore::check_name(name);
   context.workers.run(call.request, call.respond, [&context, name] {
     if (!context.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
+    announce(context, "deleted", name);
     ApiResponse response;
     response.status = 204;
     response.content_type.clear();

@@ -123,6 +123,24 @@ class Stream(ServerTestCase):
         self.assertEqual(sweeps[-1]["done"], sweeps[-1]["total"])
         self.assertEqual(errors[0]["code"], "infeasible")
 
+    def test_preset_saves_and_deletes_are_announced(self):
+        ws = self.server.websocket()
+        try:
+            ws.recv_json()
+            self.assertEqual(self.server.json("PUT", "/api/presets/announced", {"step_period": 0.6})[0], 201)
+            self.assertEqual(self.server.json("DELETE", "/api/presets/announced")[0], 204)
+            self.assertEqual(self.server.json("PUT", "/api/presets/not%20a%20name", {})[0], 400)  # refused: no news
+            announced = []
+            end = time.monotonic() + 10
+            while time.monotonic() < end and len(announced) < 2:
+                message = ws.recv_json()
+                if message["type"] == "presets":
+                    announced.append(message)
+        finally:
+            ws.close()
+        self.assertEqual(announced, [{"type": "presets", "change": "saved", "name": "announced"},
+                                     {"type": "presets", "change": "deleted", "name": "announced"}])
+
     def test_a_client_that_never_reads_loses_frames_not_server_memory(self):
         stalled = self.server.websocket(receive_buffer=4096)  # reads nothing after the handshake
         reader = self.server.websocket()
