@@ -34,10 +34,12 @@ class NumberPair {
 }
 
 export class GaitControls {
-  // model: GET /api/model; openapi: GET /api/openapi.json; onSchedule(rows): the edited schedule
-  constructor(form, model, openapi, onSchedule) {
+  // model: GET /api/model; openapi: GET /api/openapi.json; onSchedule(rows): the edited schedule;
+  // onAccepted(): a change was accepted (the page shows where its summary will be)
+  constructor(form, model, openapi, onSchedule, onAccepted) {
     this.form = form;
     this.onSchedule = onSchedule;
+    this.onAccepted = onAccepted;
     this.period = new NumberPair(form.querySelector('#period-range'), form.querySelector('#period-number'),
       form.querySelector('#period-hint'), rangeOf(openapi, 'GaitParameters', 'step_period'), 0.005, 's');
     this.length = new NumberPair(form.querySelector('#length-range'), form.querySelector('#length-number'),
@@ -48,11 +50,23 @@ export class GaitControls {
     const halfLength = (model.sole.length / 2) * 1000, halfWidth = (model.sole.width / 2) * 1000;
     form.querySelector('#zmp-hint').textContent =
       `until: phases rising to 1; x within ±${halfLength.toFixed(0)} mm and y within ±${halfWidth.toFixed(1)} mm of the sole centre`;
-    this.walking = null;  // the gait being walked, for Revert
-    this.dirty = false;   // edited since last filled: a gait announced by the server must not overwrite it
+    this.fallen = form.querySelector('#gait-fallen');
+    this.choice = form.querySelector('#gait-choice');
+    this.choiceText = this.choice.querySelector('p');
+    this.differs = form.querySelector('#gait-differs');
+    this.walking = null;    // the gait being walked, for Revert
+    this.dirty = false;     // edited since last filled: a gait announced by the server must not overwrite it
+    this.awaiting = false;  // this page's change is accepted and on its way: the form holds where it goes
+    this.busy = false;      // a PUT /api/gait of this page's is unanswered
+    this.refusal = '';      // the message of this page's last refused change
+    this.arrivedEarly = null;  // a change's arrival the stream told while this page's PUT was unanswered
 
-    form.querySelector('#zmp-add').addEventListener('click', () => {
-      this.addRow();
+    this.choice.querySelector('button').addEventListener('click', () => this.submit({ fromReset: true }));
+
+    this.addButton = form.querySelector('#zmp-add');
+    this.maxRows = openapi.components.schemas.GaitParameters.properties.zmp_schedule.maxItems;
+    this.addButton.addEventListener('click', () => {
+      this.splitLastRow();
       this.edited();
     });
     form.querySelector('#gait-revert').addEventListener('click', () => this.walking && this.fill(this.walking));
@@ -65,6 +79,7 @@ export class GaitControls {
 
   edited() {
     this.dirty = true;
+    this.showDifference();
     this.onSchedule(this.schedule().filter((s) => [s.until, s.x, s.y].every(Number.isFinite)));
   }
 
@@ -77,15 +92,39 @@ export class GaitControls {
     this.dirty = false;
     clearErrors(this.form);
     this.onSchedule(gait.zmp_schedule);
+    this.showDifference();
   }
 
-  // The server announced the gait it walks: shown unless the person is editing another one.
+  // The server announced the gait it walks: shown unless the person is editing another one, or
+  // the form holds the gait a change of this page's is on its way to.
   walkingGait(gait) {
     this.walking = gait;
-    if (!this.dirty) this.fill(gait);
+    if (!this.dirty && !this.awaiting) this.fill(gait);
+    this.showDifference();
   }
 
-  addRow(segment = { until: 1, x: 0, y: 0 }) {
+  // Says when the form holds another gait than the one walked: its values are not what is seen.
+  showDifference() {
+    const same = this.walking && JSON.stringify(this.values()) === JSON.stringify({
+      step_period: this.walking.step_period, step_length: this.walking.step_length,
+      zmp_schedule: this.walking.zmp_schedule.map(({ until, x, y }) => ({ until, x, y: y ?? 0 })),
+    });
+    this.differs.hidden = Boolean(same) || this.awaiting;
+  }
+
+  // Add row: the last segment split in two at the middle of its phases, so that the schedule
+  // still rises to exactly 1 and can be applied as it is; the new row is the first half.
+  splitLastRow() {
+    const rows = this.schedule();
+    if (rows.length >= this.maxRows) return;
+    const last = rows.at(-1) ?? { until: 1, x: 0, y: 0 };
+    const from = rows.length > 1 ? rows.at(-2).until : 0;
+    const until = Math.round(((from + (last.until ?? 1)) / 2) * 1000) / 1000;
+    this.addRow({ until, x: last.x, y: last.y }, this.rows.rows[rows.length - 1] ?? null);
+  }
+
+  // segment: {until, x, y}, inserted before the row `before` (null: at the end).
+  addRow(segment, before = null) {
     const row = document.createElement('tr');
     for (const key of ['until', 'x', 'y']) {
       const cell = document.createElement('td');
@@ -108,7 +147,7 @@ export class GaitControls {
     });
     cell.append(remove);
     row.append(cell);
-    this.rows.append(row);
+    this.rows.insertBefore(row, before);
     this.relabel();
   }
 
@@ -118,6 +157,9 @@ export class GaitControls {
       for (const input of row.querySelectorAll('input')) input.setAttribute('aria-label', `ZMP row ${i + 1} ${input.dataset.key}`);
       row.querySelector('button').setAttribute('aria-label', `Remove ZMP row ${i + 1}`);
     });
+    const full = this.rows.rows.length >= this.maxRows;
+    this.addButton.disabled = full;
+    this.addButton.title = full ? `The server takes at most ${this.maxRows} segments` : 'Split the last segment in two';
   }
 
   schedule() {
@@ -146,23 +188,95 @@ export class GaitControls {
     this.status.dataset.kind = kind;
   }
 
-  async submit() {
+  // walk: the frames' walk state. A fallen robot cannot change gait while walking: Apply starts
+  // the new gait from a reset, and the form says so before it is pressed.
+  walkState(walk) {
+    this.fallen.hidden = walk === 'walking';
+  }
+
+  // Sends the form; fromReset: start it from a reset rather than change to it while walking.
+  async submit({ fromReset = false } = {}) {
     clearErrors(this.form);
+    this.choice.hidden = true;
+    this.refusal = '';
+    this.arrivedEarly = null;
     this.setStatus('Solving…');
     this.apply.disabled = true;
+    this.busy = true;
     try {
-      const solved = await api.put('/api/gait', this.values());
-      this.dirty = false;
-      this.setStatus(`Solved (${(solved.summary.solve_time * 1000).toFixed(0)} ms): applies at the next step boundary.`, 'ok');
+      this.accepted(await api.put(fromReset ? '/api/gait?from=reset' : '/api/gait', this.values()));
     } catch (error) {
       this.setStatus('');
-      if (error.status === 422) {
-        showError(this.form, { message: `Not applied, no periodic gait: ${error.message}. BopBop keeps walking the previous gait.` });
-      } else {
-        showError(this.form, error, (field) => this.inputFor(field));
-      }
+      this.refused(error);
     } finally {
       this.apply.disabled = false;
+      this.busy = false;
     }
+  }
+
+  // solved: PUT /api/gait's answer, a gait walked now (from a reset) or pending (from the next
+  // step boundary, or over the next steps).
+  accepted(solved) {
+    this.dirty = false;
+    const solving = `Solved (${(solved.summary.solve_time * 1000).toFixed(0)} ms)`;
+    this.awaiting = solved.status === 'pending';
+    this.setStatus(this.awaiting ? `${solving}: applies ${solved.applies}.` : `${solving}: walking it ${solved.applies}.`, 'ok');
+    // The stream may tell the arrival before the answer comes (a step boundary right after the solve).
+    const early = this.arrivedEarly;
+    if (this.awaiting && early && JSON.stringify(early.gait) === JSON.stringify(solved.gait)) this.taken(early);
+    this.showDifference();
+    this.onAccepted();
+  }
+
+  refused(error) {
+    this.refusal = error.message;
+    if (error.status === 422) {
+      showError(this.form, { message: `Not applied, no periodic gait: ${error.message}. BopBop keeps walking the previous gait.` });
+    } else if (error.code === 'transition_refused') {
+      // Not a failure but a choice: the walk goes on, or it starts again with the new gait.
+      this.choiceText.textContent = `Not applied: ${error.message.replace(/\. The walk goes on.*$/, '')}. BopBop keeps walking its gait.`;
+      this.choice.hidden = false;
+    } else {
+      showError(this.form, error, (field) => this.inputFor(field));
+    }
+  }
+
+  // message: a `gait` message with status "walking": a gait of the change taken at a step
+  // boundary, the last one once steps_left is 0.
+  taken(message) {
+    if (message.steps_left > 0) {
+      if (this.awaiting) this.setStatus(`On its way: ${message.steps_left} more step${message.steps_left === 1 ? '' : 's'} through gaits solved on the way.`, 'ok');
+      return;
+    }
+    if (this.busy) this.arrivedEarly = message;
+    if (this.awaiting) this.setStatus(`Walking the new gait since step ${message.step}.`, 'ok');
+    this.awaiting = false;
+    this.walkingGait(message.gait);
+  }
+
+  // The walk fell, or was reset, before this page's change arrived: the change is dropped, the
+  // form keeps it to apply again.
+  fellBeforeArrival() {
+    this.dropped('BopBop fell before the change arrived: Apply starts it from a reset.');
+  }
+
+  // GET /api/gait says no change is on its way (read again after a reset).
+  noneOnItsWay() {
+    this.dropped('The reset dropped the change on its way: Apply to walk it.');
+  }
+
+  dropped(why) {
+    if (!this.awaiting || this.busy) return;
+    this.awaiting = false;
+    this.dirty = true;
+    this.setStatus(why, 'warn');
+    this.showDifference();
+  }
+
+  // message: the stream's `error` about a gait another page (or this one) sent. This page's own
+  // refusals are said where its Apply answer is; another page's go in the status line.
+  refusedElsewhere(message) {
+    if (this.busy || (this.refusal && message.message.endsWith(this.refusal))) return;
+    this.setStatus(message.message, 'warn');
   }
 }

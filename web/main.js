@@ -7,6 +7,8 @@ import { CameraRig } from './cameras.js';
 import { StreamClient } from './client.js';
 import { ConnectionIndicator } from './connection.js';
 import { GaitControls } from './controls.js';
+import { FallNotice } from './fall.js';
+import { clearUnreachable } from './errors.js';
 import { bindShortcuts } from './keyboard.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
@@ -23,7 +25,9 @@ const connection = new ConnectionIndicator($('connection'));
 const metrics = new Metrics();
 
 // The page's diagnostic handle, for the browser tests and for a person in the console.
-globalThis.bopbop = Object.freeze({ metrics: () => metrics.summary() });
+// camera() and plots() are set once the view is built.
+const diagnostics = { metrics: () => metrics.summary(), camera: () => null, plots: () => null };
+globalThis.bopbop = diagnostics;
 
 // The server's session, named by the stream's hello: another id than the last one is a
 // restarted server.
@@ -47,7 +51,10 @@ function connectStream() {
   const session = new ServerSession();
   const client = new StreamClient(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`)
     .onStatus((state, detail) => {
-      if (state === 'open') metrics.mark('stream-open');
+      if (state === 'open') {
+        metrics.mark('stream-open');
+        clearUnreachable(document);
+      }
       connection.show(state, detail);
     })
     .on('hello', (hello) => session.restartedBy(hello));
@@ -73,7 +80,6 @@ async function fetchStartup() {
 class Hud {
   constructor() {
     this.fields = { time: $('hud-time'), step: $('hud-step'), support: $('hud-support'), speed: $('hud-speed') };
-    this.tipping = $('tipping');
     this.shown = {};
   }
 
@@ -86,20 +92,6 @@ class Hud {
     this.set('step', String(frame.step));
     this.set('support', frame.support_foot);
     this.set('speed', String(frame.speed));
-    if (this.tipping.hidden !== frame.tipping) return;
-    this.tipping.hidden = !frame.tipping;
-    if (frame.tipping) this.explainTipping();
-  }
-
-  // The frame says that it tips; the simulation's status says why. The banner is up either way:
-  // when the reason cannot be read, it says so in the banner rather than show an older reason.
-  async explainTipping() {
-    try {
-      const sim = await api.get('/api/sim');
-      if (sim.tipping_reason) this.tipping.textContent = `BopBop is falling: ${sim.tipping_reason}. Reset to walk again.`;
-    } catch (error) {
-      this.tipping.textContent = `BopBop is falling (the reason could not be read: ${error.message}). Reset to walk again.`;
-    }
   }
 }
 
@@ -108,6 +100,7 @@ function buildCameras(viewer) {
   const cameras = new CameraRig(viewer.camera, viewer.canvas, () => viewer.requestRender());
   const buttons = [...document.querySelectorAll('[data-camera]')];
   for (const button of buttons) button.addEventListener('click', () => cameras.setMode(button.dataset.camera));
+  $('camera-reset').addEventListener('click', () => cameras.resetView());
   cameras.onModeChange((mode) => {
     for (const button of buttons) button.setAttribute('aria-pressed', String(button.dataset.camera === mode));
     viewer.requestRender();
@@ -130,7 +123,7 @@ class LiveView {
     // that fails there itself. A failure here costs time, not the picture: a warning says so.
     this.viewer.prepare().catch((error) => console.warn('BopBop: shaders not compiled ahead of the first draw:', error));
     this.cameras = buildCameras(this.viewer);
-    this.plots = new LivePlots($('plot-total'), $('plot-joints'), model.joints.map((j) => j.name));
+    this.plots = new LivePlots($('plot-total'), $('plot-joints'), $('joint-signal'), model.joints.map((j) => j.name));
     this.hud = new Hud();
     this.framesSinceDraw = 0;  // frames taken since the last draw: the first draw with one shows the robot
 
@@ -175,10 +168,14 @@ class LiveView {
 class Controls {
   constructor(model, openapi, view) {
     this.walkingPeriod = NaN;  // the step period of the gait being walked, which times the schedule on the sole
+    this.walk = undefined;     // the walk's state in the last frame (none yet)
+    this.lastTime = -Infinity; // the simulated time of the last frame
     this.summary = new GaitSummary($('summary-list'), $('summary-pending'));
-    this.gait = new GaitControls($('gait-form'), model, openapi, (rows) => view.marks.setSchedule(rows, this.walkingPeriod));
+    this.gait = new GaitControls($('gait-form'), model, openapi, (rows) => view.marks.setSchedule(rows, this.walkingPeriod),
+      () => $('summary').scrollIntoView({ block: 'nearest' }));
     this.presets = new Presets($('presets'), this.gait);
     this.sim = new SimControls($('sim'), openapi);
+    this.fall = new FallNotice($('tipping'), () => this.sim.reset());
     this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
     this.sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
     this.tabs = new Tabs(document.querySelector('.tabs'), (panel) => {
@@ -199,6 +196,37 @@ class Controls {
   showGait(live) {
     this.showWalking(live);
     this.summary.showPending(live.pending);
+    if (!live.pending) this.gait.noneOnItsWay();
+  }
+
+  // message: a `gait` message: a change accepted (pending), or a gait of it taken (walking; the
+  // change has arrived when steps_left is 0).
+  gaitAnnounced(message) {
+    if (message.status !== 'walking') {
+      this.summary.showPending(message);
+      return;
+    }
+    this.showWalking(message);
+    this.gait.taken(message);
+    if (message.steps_left === 0) this.summary.showPending(null);
+  }
+
+  // frame: a `state` message; what follows the walk's state (walking, falling, fallen) and its
+  // restarts.
+  follow(frame) {
+    const restarted = frame.time < this.lastTime;  // a reset, or a gait started from one
+    this.lastTime = frame.time;
+    if (frame.walk !== this.walk) {
+      this.walk = frame.walk;
+      this.fall.show(frame);
+      this.gait.walkState(frame.walk);
+      if (frame.walk !== 'walking') {
+        this.gait.fellBeforeArrival();
+        this.summary.showPending(null);  // no change arrives while BopBop lies
+      }
+    }
+    // A reset drops a change on its way: the gait is read again rather than wait for it.
+    if (restarted) this.refreshGait().catch((error) => console.warn('BopBop: the gait being walked could not be read again:', error));
   }
 
   async refreshGait() {
@@ -224,19 +252,15 @@ function wireStream({ client, session }, view, controls) {
     .on('state', (frame, arrived) => {
       view.draw(frame);
       controls.sim.showState(frame);
+      controls.follow(frame);
       metrics.apply.add(performance.now() - arrived);
     })
-    .on('gait', (message) => {
-      if (message.status === 'walking') {
-        controls.showWalking(message);
-        controls.summary.showPending(null);
-      } else {
-        controls.summary.showPending(message);
-      }
-    })
+    .on('gait', (message) => controls.gaitAnnounced(message))
+    .on('fall', (message) => controls.fall.fell(message))
+    .on('presets', () => controls.presets.reload())
     .on('sweep', (message) => controls.sweep.onMessage(message))
     .on('error', (message) => {
-      if (message.code === 'infeasible') controls.gait.setStatus(message.message, 'warn');
+      if (message.code === 'infeasible' || message.code === 'transition_refused') controls.gait.refusedElsewhere(message);
       else connection.show('failed', message.message);
     });
 }
@@ -247,13 +271,18 @@ function bindKeys(view, controls) {
   const { sim, tabs } = controls;
   const help = $('help');
   $('help-open').addEventListener('click', () => help.showModal());
+  // The camera keys move the 3D view, which only the Live tab shows.
+  const onLive = (action) => () => {
+    if (!$('live').hidden) action();
+  };
   bindShortcuts({
-    1: () => cameras.setMode('orbit'),
-    2: () => cameras.setMode('follow'),
-    3: () => cameras.setMode('side'),
-    4: () => cameras.setMode('front'),
-    5: () => cameras.setMode('top'),
-    c: () => cameras.nextMode(),
+    1: onLive(() => cameras.setMode('orbit')),
+    2: onLive(() => cameras.setMode('follow')),
+    3: onLive(() => cameras.setMode('side')),
+    4: onLive(() => cameras.setMode('front')),
+    5: onLive(() => cameras.setMode('top')),
+    c: onLive(() => cameras.nextMode()),
+    v: onLive(() => cameras.resetView()),
     ' ': () => sim.togglePause(),
     r: () => sim.reset(),
     p: () => sim.push(),
@@ -272,6 +301,8 @@ async function start() {
   const { model, openapi, liveGait } = await fetchStartup();
   metrics.mark('fetched');
   const view = new LiveView(model);
+  diagnostics.camera = () => view.cameras.view();
+  diagnostics.plots = () => view.plots.shown();
   const controls = new Controls(model, openapi, view);
   controls.showGait(liveGait);
   controls.presets.reload();

@@ -1,12 +1,24 @@
-// Live power plots with uPlot: the total required power and the power of each joint over a
-// rolling window, with the step boundaries marked. Frames are appended to preallocated columns;
-// the charts are redrawn at most once per displayed frame, whatever the message rate.
+// Live plots with uPlot: the total required power and, per joint, the signal chosen (power,
+// torque, angle or velocity) over a rolling window, with the step boundaries marked, their axes
+// in units and the values under the cursor in the legend. Frames are appended to preallocated
+// columns; the charts are redrawn at most once per displayed frame, whatever the message rate.
+// Only a walk is plotted: the plots stop where BopBop falls, and start again from its reset.
 import uPlot from 'uplot';
 
 const WINDOW = 6;    // s of simulation time shown
 const CAPACITY = 1024;  // samples kept in view: 6 s at up to 170 Hz
 const BOUNDARIES = 16;
 const JOINT_COLOURS = ['#2458c6', '#5b8ff9', '#0f9d58', '#7fc97f', '#d9480f', '#f59f00', '#8a2be2', '#c2255c'];
+const DEG = 180 / Math.PI;
+
+// The per-joint signals of a state frame: its field, the axis label and the factor to that unit.
+export const SIGNALS = {
+  power: { field: 'joint_power', label: 'power P·q̇ (W)', scale: 1 },
+  torque: { field: 'torque', label: 'torque (N·m)', scale: 1 },
+  angle: { field: 'q', label: 'joint angle (deg)', scale: DEG },
+  velocity: { field: 'qd', label: 'joint velocity (deg/s)', scale: DEG },
+};
+const SIGNAL_NAMES = Object.keys(SIGNALS);
 
 // Columns of numbers with room for twice the window: appending is a store, and once in a while
 // the newest half is copied to the front.
@@ -75,18 +87,26 @@ function shortName(joint) {
     .replace(/^waist$/, 'waist pitch');
 }
 
-function chart(element, series, boundaries) {
+const value = (digits) => (u, v) => (v == null ? '–' : v.toFixed(digits));
+
+// The window ends at the newest sample, and starts at 0 until the walk is older than the window.
+const windowRange = (u, min, max) => (max > WINDOW ? [max - WINDOW, max] : [0, WINDOW]);
+
+function chart(element, series, boundaries, yLabel) {
   const options = {
     width: Math.max(element.clientWidth, 100),
     height: Math.max(element.clientHeight - 30, 60),
-    series: [{ label: 't (s)', value: (u, v) => (v == null ? '–' : v.toFixed(2)) }, ...series],
-    scales: { x: { time: false, range: (u, min, max) => [max - WINDOW, max] } },
-    axes: [{ size: 28 }, { size: 44 }],
-    legend: { live: false },  // names only: values under a moving cursor would not stand still to be read
+    series: [{ label: 't (s)', value: value(2) }, ...series.map((s) => ({ value: value(2), ...s }))],
+    scales: { x: { time: false, range: windowRange } },
+    axes: [{ label: 'simulated time (s)', size: 30, labelSize: 16 }, { label: yLabel, size: 46, labelSize: 16 }],
+    legend: { live: true },  // the values under the cursor, read while hovering
     cursor: { drag: { x: false, y: false } },
     plugins: [boundaryPlugin(boundaries)],
   };
-  return new uPlot(options, [[], ...series.map(() => [])], element);
+  const plot = new uPlot(options, [[], ...series.map(() => [])], element);
+  plot.ctx.canvas.setAttribute('role', 'img');
+  plot.ctx.canvas.setAttribute('aria-label', `${yLabel} against simulated time (s)`);
+  return plot;
 }
 
 // Fits the chart to its box; the legend under it takes what it needs.
@@ -97,26 +117,47 @@ function fit(plot, element) {
 }
 
 export class LivePlots {
-  constructor(totalElement, jointsElement, jointNames) {
+  // signalSelect: the <select> of the per-joint signal, its options named as SIGNALS.
+  constructor(totalElement, jointsElement, signalSelect, jointNames) {
     this.jointNames = jointNames;
     this.boundaries = [];
     this.total = new Columns(2);
-    this.joints = new Columns(1 + jointNames.length);
+    // Time, then every signal of every joint: the signal shown can change without losing the window.
+    this.joints = new Columns(1 + SIGNAL_NAMES.length * jointNames.length);
     this.row = new Float64Array(2);
-    this.jointRow = new Float64Array(1 + jointNames.length);
+    this.jointRow = new Float64Array(1 + SIGNAL_NAMES.length * jointNames.length);
     this.lastStep = null;
     this.dirty = false;
-    this.totalPlot = chart(totalElement, [{ label: 'required power (W)', stroke: '#d9480f', width: 1.5, fill: 'rgba(217,72,15,0.08)' }], this.boundaries);
-    this.jointsPlot = chart(jointsElement, jointNames.map((name, i) => ({
+    this.totalElement = totalElement;
+    this.jointsElement = jointsElement;
+    this.totalPlot = chart(totalElement, [{ label: 'required power (W)', stroke: '#d9480f', width: 1.5, fill: 'rgba(217,72,15,0.08)' }],
+      this.boundaries, 'power (W)');
+    this.signal = SIGNALS[signalSelect.value] ? signalSelect.value : 'power';
+    this.jointsPlot = this.jointsChart();
+    signalSelect.addEventListener('change', () => this.show(signalSelect.value));
+    new ResizeObserver(() => this.fit()).observe(totalElement.parentElement.parentElement);
+    this.fit();
+  }
+
+  jointsChart() {
+    return chart(this.jointsElement, this.jointNames.map((name, i) => ({
       label: shortName(name), stroke: JOINT_COLOURS[i % JOINT_COLOURS.length], width: 1,
-    })), this.boundaries);
-    this.elements = [totalElement, jointsElement];
-    const resize = () => {
-      fit(this.totalPlot, totalElement);
-      fit(this.jointsPlot, jointsElement);
-    };
-    new ResizeObserver(resize).observe(totalElement.parentElement);
-    resize();
+    })), this.boundaries, SIGNALS[this.signal].label);
+  }
+
+  fit() {
+    fit(this.totalPlot, this.totalElement);
+    fit(this.jointsPlot, this.jointsElement);
+  }
+
+  // signal: a name of SIGNALS, for the per-joint plot.
+  show(signal) {
+    if (!SIGNALS[signal] || signal === this.signal) return;
+    this.signal = signal;
+    this.jointsPlot.destroy();
+    this.jointsPlot = this.jointsChart();
+    this.fit();
+    this.dirty = true;
   }
 
   clear() {
@@ -129,6 +170,7 @@ export class LivePlots {
 
   // frame: a `state` message.
   push(frame) {
+    if (frame.walk !== 'walking') return;  // falling or lying: no walk to plot, and no time running on
     const t = frame.time;
     if (t < this.total.last) this.clear();  // the walk restarted
     if (t === this.total.last) return;      // paused: the same instant again
@@ -142,17 +184,31 @@ export class LivePlots {
     this.row[1] = frame.power;
     this.total.append(this.row, earliest);
     this.jointRow[0] = t;
-    for (let i = 0; i < this.jointNames.length; ++i) this.jointRow[i + 1] = frame.joint_power[this.jointNames[i]] ?? NaN;
+    const joints = this.jointNames.length;
+    for (let k = 0; k < SIGNAL_NAMES.length; ++k) {
+      const { field, scale } = SIGNALS[SIGNAL_NAMES[k]];
+      const values = frame[field];
+      for (let i = 0; i < joints; ++i) this.jointRow[1 + k * joints + i] = (values?.[this.jointNames[i]] ?? NaN) * scale;
+    }
     this.joints.append(this.jointRow, earliest);
     this.dirty = true;
   }
 
+  // What the plots show: {signal, x: [first, last] s of the time axis, last: the newest time
+  // plotted, or null}, for the page's diagnostic handle.
+  shown() {
+    const { min, max } = this.totalPlot.scales.x;
+    return { signal: this.signal, x: [min, max], last: Number.isFinite(this.total.last) ? this.total.last : null };
+  }
+
   // Once per drawn frame; hidden plots (the analysis view) wait until they are shown.
   redraw() {
-    if (!this.dirty || this.elements[0].clientWidth === 0) return false;
+    if (!this.dirty || this.totalElement.clientWidth === 0) return false;
     this.dirty = false;
     this.totalPlot.setData(this.total.views());
-    this.jointsPlot.setData(this.joints.views());
+    const columns = this.joints.views();
+    const first = 1 + SIGNAL_NAMES.indexOf(this.signal) * this.jointNames.length;
+    this.jointsPlot.setData([columns[0], ...columns.slice(first, first + this.jointNames.length)]);
     return true;
   }
 }

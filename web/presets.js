@@ -1,6 +1,8 @@
 // Saved gait parameters (GET/PUT/DELETE /api/presets): load one into the gait form, save the
-// form under a name, delete one. Presets live on the server's disk, shared by every page.
+// form under a name, delete one (both asked first when they lose a preset). Presets live on the
+// server's disk, shared by every page: the list follows the stream's `presets` messages.
 import * as api from './api.js';
+import { confirmAction } from './confirm.js';
 import { clearErrors, showError } from './errors.js';
 
 export class Presets {
@@ -9,6 +11,7 @@ export class Presets {
     this.gait = gaitControls;
     this.select = section.querySelector('#preset-select');
     this.name = section.querySelector('#preset-name');
+    this.status = section.querySelector('#preset-status');
     this.listError = null;  // what reload() said in the error line, if it failed
     section.querySelector('#preset-load').addEventListener('click', () => this.run(() => this.load()));
     section.querySelector('#preset-save').addEventListener('click', () => this.run(() => this.save()));
@@ -17,6 +20,7 @@ export class Presets {
 
   async run(action) {
     clearErrors(this.section);
+    this.status.textContent = '';
     try {
       await action();
     } catch (error) {
@@ -56,16 +60,28 @@ export class Presets {
     this.gait.setStatus(`Preset ${name} loaded into the form: Apply to walk it.`, 'warn');
   }
 
+  // The name as typed: the server judges it, and its refusal names what was typed, not how the
+  // path encoded it.
   async save() {
-    const name = this.name.value.trim();
-    await api.put(this.path(name), this.gait.values());
+    const name = this.name.value;
+    if (name === '') throw new Error('Type a name to save the gait form under.');
+    const listed = [...this.select.options].some((option) => option.value === name);
+    if (listed && !(await confirmAction(`Overwrite the preset ${name} with the gait form?`, 'Overwrite'))) return;
+    try {
+      await api.put(this.path(name), this.gait.values());
+    } catch (error) {
+      error.message = error.message.replaceAll(`'${encodeURIComponent(name)}'`, `'${name}'`);
+      throw error;
+    }
     await this.refresh(name);
-    this.gait.setStatus(`Saved as preset ${name}.`, 'ok');
+    this.status.textContent = `Saved as preset ${name}.`;
   }
 
   async remove() {
-    if (!this.select.value) return;
-    await api.del(this.path(this.select.value));
+    const name = this.select.value;
+    if (!name || !(await confirmAction(`Delete the preset ${name}? This cannot be undone.`, 'Delete'))) return;
+    await api.del(this.path(name));
     await this.refresh('');
+    this.status.textContent = `Preset ${name} deleted.`;
   }
 }

@@ -36,9 +36,12 @@ export class GaitSummary {
     this.list.replaceChildren(...items.flat());
   }
 
+  // solved: the gait a change is on its way to ({gait, summary, steps, applies?}), or null once
+  // it has arrived.
   showPending(solved) {
+    const when = (s) => s.applies ?? (s.steps > 1 ? `over the next ${s.steps} steps` : 'at the next step boundary');
     this.pending.textContent = solved
-      ? `Waiting for the next step boundary: T = ${solved.gait.step_period.toFixed(3)} s, L = ${solved.gait.step_length.toFixed(3)} m, ${solved.summary.mean_power.toFixed(2)} W`
+      ? `On its way, ${when(solved)}: T = ${solved.gait.step_period.toFixed(3)} s, L = ${solved.gait.step_length.toFixed(3)} m, ${solved.summary.mean_power.toFixed(2)} W`
       : '';
     this.pending.dataset.kind = solved ? 'warn' : '';
   }
