@@ -250,6 +250,7 @@ export class GaitControls {
     }
     if (this.busy) this.arrivedEarly = message;
     if (this.awaiting) this.setStatus(`Walking the new gait since step ${message.step}.`, 'ok');
+    else if (!this.busy && this.status.dataset.kind === 'ok') this.setStatus('');  // another page's gait: this page's news is old
     this.awaiting = false;
     this.walkingGait(message.gait);
   }

@@ -400,6 +400,10 @@ describe('BopBop in the browser', () => {
     assert.equal(await page.locator('#gait-differs').isVisible(), true);
     await page.locator('#gait-revert').click();
     assert.equal(await page.locator('#gait-differs').isVisible(), false);
+    // Another page's change arrives: this page's "Walking the new gait" is no longer true.
+    assert.equal((await api(server, 'PUT', '/api/gait', reference)).status, 200);
+    await until(async () => (await text('#gait-status')) === '', { timeout: 20000, message: 'the old status cleared' });
+    assert.match(await page.locator('#summary-list').textContent(), /0\.204 m/);
   });
 
   test('a reset drops a change on its way, and the status lines say so rather than wait for it', async () => {
