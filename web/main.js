@@ -226,11 +226,19 @@ class Controls {
       }
     }
     // A reset drops a change on its way: the gait is read again rather than wait for it.
-    if (restarted) this.refreshGait().catch((error) => console.warn('BopBop: the gait being walked could not be read again:', error));
+    if (restarted) this.refreshGait();
   }
 
+  // A console warning rather than the page when it fails: this only catches up on what the
+  // stream's `gait` messages did not tell (a change missed while away, one a reset dropped). Its
+  // failure is nearly always the server going away again, which the connection indicator shows
+  // already, and the next hello or restart reads it again.
   async refreshGait() {
-    this.showGait(await api.get('/api/gait'));
+    try {
+      this.showGait(await api.get('/api/gait'));
+    } catch (error) {
+      console.warn('BopBop: the gait being walked could not be read again:', error);
+    }
   }
 }
 
@@ -244,10 +252,7 @@ function wireStream({ client, session }, view, controls) {
         view.clear();
         controls.presets.reload();
       }
-      // A console warning rather than the page: this only catches up on a change missed while
-      // away (the `gait` messages bring the rest). Its failure is nearly always the server going
-      // away again, which the connection indicator shows already, and the next hello retries.
-      controls.refreshGait().catch((error) => console.warn('BopBop: the gait being walked could not be read again:', error));
+      controls.refreshGait();
     })
     .on('state', (frame, arrived) => {
       view.draw(frame);
