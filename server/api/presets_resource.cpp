@@ -19,9 +19,10 @@ json preset_list(const PresetStore& store) {
 }
 
 // Tells every WebSocket client that the list changed (after it has, on disk), so that pages
-// follow each other's saves: {"type": "presets", "presets": [...]}.
-void announce_presets(ApiContext& context) {
-  context.broadcast.send_event(json{{"type", "presets"}, {"presets", preset_list(context.presets)}}.dump());
+// follow each other's saves: {"type": "presets", "change": "saved" | "deleted", "name", "presets": [...]}.
+void announce(ApiContext& context, const char* change, const std::string& name) {
+  context.broadcast.send_event(
+      json{{"type", "presets"}, {"change", change}, {"name", name}, {"presets", preset_list(context.presets)}}.dump());
 }
 
 }  // namespace
@@ -46,7 +47,7 @@ void put_preset(ApiContext& context, Call& call) {
   validate(gait, context.robot.model.sole);
   context.workers.run(call.request, call.respond, [&context, name, gait] {
     const bool created = context.presets.put(name, gait);
-    announce_presets(context);
+    announce(context, "saved", name);
     ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
     if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
     return response;
@@ -58,7 +59,7 @@ void delete_preset(ApiContext& context, Call& call) {
   PresetStore::check_name(name);
   context.workers.run(call.request, call.respond, [&context, name] {
     if (!context.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
-    announce_presets(context);
+    announce(context, "deleted", name);
     ApiResponse response;
     response.status = 204;
     response.content_type.clear();
