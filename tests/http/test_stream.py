@@ -138,8 +138,9 @@ class Stream(ServerTestCase):
                     announced.append(message)
         finally:
             ws.close()
-        self.assertEqual(announced, [{"type": "presets", "change": "saved", "name": "announced"},
-                                     {"type": "presets", "change": "deleted", "name": "announced"}])
+        self.assertEqual([(m["change"], m["name"]) for m in announced], [("saved", "announced"), ("deleted", "announced")])
+        self.assertIn("announced", [p["name"] for p in announced[0]["presets"]])  # the list after the change
+        self.assertNotIn("announced", [p["name"] for p in announced[1]["presets"]])
 
     def test_a_client_that_never_reads_loses_frames_not_server_memory(self):
         stalled = self.server.websocket(receive_buffer=4096)  # reads nothing after the handshake
