@@ -37,6 +37,22 @@ void BM_SemiInverseRhs(benchmark::State& state) {
 }
 BENCHMARK(BM_SemiInverseRhs);
 
+// The same right-hand side at the instant of the previous call, for another trunk state: what the
+// perturbed copies of a sensitivity bundle cost (only the trunk's bodies are recomputed).
+void BM_SemiInverseRhsSameInstant(benchmark::State& state) {
+  const GaitParameters gait;
+  const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+  TrunkSystem system(robot().model.support_tree(Side::right), legs, gait.zmp_schedule);
+  Vec2 qx(0.1, -0.05), qxd(0.2, 0.3), qxdd;
+  const double t = 0.3;
+  for (auto _ : state) {
+    qx[0] = qx[0] > 0.2 ? 0.1 : qx[0] + 1e-6;
+    benchmark::DoNotOptimize(system(t, qx, qxd, qxdd));
+    benchmark::DoNotOptimize(qxdd);
+  }
+}
+BENCHMARK(BM_SemiInverseRhsSameInstant);
+
 // The prescribed leg kinematics at one instant: the six leg joints' angles, rates and accelerations
 // (inverse kinematics of the hip and swing-sole paths), at times spread over the reference step.
 void BM_LegMotionAt(benchmark::State& state) {
@@ -51,6 +67,16 @@ void BM_LegMotionAt(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LegMotionAt);
+
+// Building the leg motion of a step (fits, hip height, joint-limit check): once per solve.
+void BM_LegMotionConstruction(benchmark::State& state) {
+  const GaitParameters gait;
+  for (auto _ : state) {
+    const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+    benchmark::DoNotOptimize(legs.step_length());
+  }
+}
+BENCHMARK(BM_LegMotionConstruction)->Unit(benchmark::kMicrosecond);
 
 void BM_PaperHandh(benchmark::State& state) {
   const SupportTree& tree = robot().model.support_tree(Side::right);
@@ -73,7 +99,9 @@ BENCHMARK(BM_NewtonEuler);
 
 void BM_ColdSolveReferenceGait(benchmark::State& state) {
   const GaitParameters gait;
-  for (auto _ : state) benchmark::DoNotOptimize(solve_gait(robot().model, robot().human, gait));
+  long evaluations = 0;
+  for (auto _ : state) evaluations = solve_gait(robot().model, robot().human, gait).summary.evaluations;
+  state.counters["evaluations"] = static_cast<double>(evaluations);  // right-hand sides per solve
   state.SetLabel("T 0.75 s, L 0.204 m, 250 Hz samples");
 }
 BENCHMARK(BM_ColdSolveReferenceGait)->Unit(benchmark::kMillisecond);
@@ -84,7 +112,9 @@ void BM_WarmSolveNeighbour(benchmark::State& state) {
   gait.step_length += 0.005;
   SolveOptions options;
   options.warm_start = &neighbour;
-  for (auto _ : state) benchmark::DoNotOptimize(solve_gait(robot().model, robot().human, gait, options));
+  long evaluations = 0;
+  for (auto _ : state) evaluations = solve_gait(robot().model, robot().human, gait, options).summary.evaluations;
+  state.counters["evaluations"] = static_cast<double>(evaluations);  // right-hand sides per solve
   state.SetLabel("from L 0.204 m to 0.209 m");
 }
 BENCHMARK(BM_WarmSolveNeighbour)->Unit(benchmark::kMillisecond);

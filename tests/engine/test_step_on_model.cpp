@@ -2,6 +2,7 @@
 // support trees (3-D forward kinematics, not the planar one the leg motion was built with), and
 // the trunk's flow making no heap allocation.
 #include "engine/kinematics.hpp"
+#include "engine/newton_euler.hpp"
 #include "engine/offline_stage.hpp"
 #include "engine/periodic_gait.hpp"
 #include "malloc_counter.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 using namespace bopbop;
 
@@ -116,4 +118,56 @@ TEST(TrunkFlow, IntegratingTheSemiInverseSystemAllocatesNothing) {
   ASSERT_TRUE(flow.advance_with_sensitivity(0.0, gait.step_period, z, M, 1e-6));
   EXPECT_EQ(test::malloc_count() - before, 0);
   EXPECT_LT((z - mirror(sol.initial_state)).lpNorm<Eigen::Infinity>(), 1e-8);  // it is the periodic gait
+}
+
+namespace {
+
+// q̈x such that the Newton-Euler floor wrench has no horizontal moment about p (equation 9 by the
+// independent formulation): that moment is affine in q̈x, so three passes (q̈x = 0, e_1, e_2) give it.
+Vec2 waist_accelerations_by_newton_euler(const SupportTree& tree, const TrunkSystem& system, double t, const Vec2& qx,
+                                         const Vec2& qxd) {
+  VecN q, qd, qdd;
+  system.tree_state(t, qx, qxd, Vec2::Zero(), q, qd, qdd);
+  const Vec3& p = system.zmp_at(t);
+  NewtonEulerData d;
+  const auto moment_about_p = [&](const VecN& accelerations) {
+    inverse_dynamics(tree, q, qd, accelerations, d);
+    return Vec2((d.floor_wrench.head<3>() - p.cross(Vec3(d.floor_wrench.tail<3>()))).head<2>());
+  };
+  const Vec2 n0 = moment_about_p(qdd);
+  Mat2 A;
+  for (int j = 0; j < 2; ++j) {
+    VecN unit = qdd;
+    unit[kCompensating[j]] = 1.0;
+    A.col(j) = moment_about_p(unit) - n0;
+  }
+  return -A.inverse() * n0;
+}
+
+}  // namespace
+
+TEST(TrunkFlow, RightHandSideEqualsTheZmpConditionByNewtonEuler) {
+  // The trunk system's q̈x against the independent formulation, at instants across the step and
+  // trunk states of walking magnitudes, each instant visited by several states in a row (as the
+  // perturbed copies of a sensitivity bundle do) and instants revisited out of order.
+  for (Side side : {Side::right, Side::left}) {
+    const GaitParameters gait;
+    const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+    const SupportTree& tree = robot().model.support_tree(side);
+    TrunkSystem system(tree, legs, gait.zmp_schedule);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> angle(-0.4, 0.4), rate(-2.0, 2.0), phase(0.0, 1.0);
+    for (int trial = 0; trial < 40; ++trial) {
+      const double t = trial % 5 == 4 ? 0.1 * gait.step_period : phase(rng) * gait.step_period;
+      for (int copy = 0; copy < 3; ++copy) {
+        const Vec2 qx(angle(rng), angle(rng)), qxd(rate(rng), rate(rng));
+        Vec2 qxdd;
+        ASSERT_TRUE(system(t, qx, qxd, qxdd)) << system.failure();
+        const Vec2 expected = waist_accelerations_by_newton_euler(tree, system, t, qx, qxd);
+        // rad/s^2: the two formulations agree to about 1e-13 relative (they round differently).
+        EXPECT_LT((qxdd - expected).cwiseAbs().maxCoeff(), 1e-11 * (1.0 + expected.cwiseAbs().maxCoeff()))
+            << side_name(side) << " t " << t << " copy " << copy;
+      }
+    }
+  }
 }
