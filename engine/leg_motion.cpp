@@ -207,7 +207,20 @@ Row derivative_row(int order, double s) {
   return row;
 }
 
-double value_at(const Coefficients& c, double s) { return derivative_row(0, s).dot(c); }
+// p(s), dp/ds, d2p/ds2 of c[0] + c[1] s + ... + c[kDegree] s^kDegree by Horner's rule (the last
+// accumulates p''/2); c is indexable (Coefficients or PhasePolynomial::c).
+template <class C>
+std::array<double, 3> horner(const C& c, double s) {
+  double v = c[kDegree], d = 0.0, half_dd = 0.0;
+  for (int j = kDegree - 1; j >= 0; --j) {
+    half_dd = half_dd * s + d;
+    d = d * s + v;
+    v = v * s + c[j];
+  }
+  return {v, d, 2.0 * half_dd};
+}
+
+double value_at(const Coefficients& c, double s) { return horner(c, s)[0]; }
 
 // Linear conditions on the coefficients: conditions * c = values.
 struct EndConditions {
@@ -315,21 +328,10 @@ PhasePolynomial scaled(const Coefficients& unit, double scale, double offset) {
   return p;
 }
 
-// p(s), dp/ds, d2p/ds2 by Horner's rule (the last accumulates p''/2).
-std::array<double, 3> horner(const PhasePolynomial& p, double s) {
-  double v = p.c[kDegree], d = 0.0, half_dd = 0.0;
-  for (int j = kDegree - 1; j >= 0; --j) {
-    half_dd = half_dd * s + d;
-    d = d * s + v;
-    v = v * s + p.c[j];
-  }
-  return {v, d, 2.0 * half_dd};
-}
-
 // The point of the path (x(s), z(s)) at s, with time derivatives for ds/dt = rate.
 PathPoint path_point(const PhasePolynomial& x, const PhasePolynomial& z, double s, double rate) {
-  const auto [x0, x1, x2] = horner(x, s);
-  const auto [z0, z1, z2] = horner(z, s);
+  const auto [x0, x1, x2] = horner(x.c, s);
+  const auto [z0, z1, z2] = horner(z.c, s);
   return {x0, z0, x1 * rate, z1 * rate, x2 * rate * rate, z2 * rate * rate};
 }
 
@@ -341,58 +343,79 @@ double hip_height_offset(const PhasePolynomial& hip_x, const PhasePolynomial& ri
   double h = INFINITY;
   for (int k = 0; k < kCheckSamples; ++k) {
     const double s = k / double(kCheckSamples - 1);
-    const double x = horner(hip_x, s)[0], r = horner(rise, s)[0];
+    const double x = horner(hip_x.c, s)[0], r = horner(rise.c, s)[0];
     const double support_dx = x - ankle.x;
-    const double swing_dx = x - horner(sole_x, s)[0] - ankle.x;
+    const double swing_dx = x - horner(sole_x.c, s)[0] - ankle.x;
     if (std::max(std::abs(support_dx), std::abs(swing_dx)) >= reach)
       throw ParameterError("step_length", "step_length = " + number(step_length) +
                                               " m: the legs cannot reach the feet with this LegGeometry");
     h = std::min(h, ankle.z - r + std::sqrt(reach * reach - support_dx * support_dx));
-    h = std::min(h, horner(sole_z, s)[0] + ankle.z - r + std::sqrt(reach * reach - swing_dx * swing_dx));
+    h = std::min(h, horner(sole_z.c, s)[0] + ankle.z - r + std::sqrt(reach * reach - swing_dx * swing_dx));
   }
   return h;
 }
 
 // ---- Inverse kinematics of one leg (method step 5) ----------------------------------------------
 
-// Absolute pitches of a leg's thigh and shank, and their first and second time derivatives.
-struct LegPitches {
-  double thigh, shank, thigh_d, shank_d, thigh_dd, shank_dd;
+// The directions of a leg's shank (ankle to knee) and thigh (knee to hip), u(phi) = (sin phi, cos phi)
+// of their absolute pitches, and sin q of the knee flexion q = phi_s - phi_t (u_s x u_t, >= 0).
+struct LegDirections {
+  double us_x, us_z, ut_x, ut_z, sin_q;
 };
 
-// p = hip - ankle (with its time derivatives) = l_s u(phi_s) + l_t u(phi_t), u(phi) = (sin phi, cos phi).
-// Positions: the knee lies a = (r^2 + l_s^2 - l_t^2) / (2 r) along the ankle-hip line from the ankle
-// (law of cosines) and b = sqrt(l_s^2 - a^2) ahead of it (knee flexion phi_s - phi_t >= 0).
-// Rates: p' = l_t u'(phi_t) phi_t' + l_s u'(phi_s) phi_s', u' = (cos, -sin); dotting with u(phi_s) and
-// u(phi_t) (u(a).u'(b) = sin(a - b)) gives phi_t' = u_s.p' / (l_t sin q), phi_s' = -u_t.p' / (l_s sin q),
-// q = phi_s - phi_t. Accelerations: the same with p' replaced by w = p'' + l_t u_t phi_t'^2 + l_s u_s phi_s'^2.
-LegPitches leg_inverse_kinematics(double l_t, double l_s, const PathPoint& p) {
-  const double r2 = p.x * p.x + p.z * p.z, r = std::sqrt(r2);
-  const double ex = p.x / r, ez = p.z / r;  // unit, ankle to hip; (ez, -ex) points forward of it
-  const double a = (r2 + l_s * l_s - l_t * l_t) / (2.0 * r);
+// For the hip at p = (x, z) from the ankle, p = l_s u(phi_s) + l_t u(phi_t): the knee lies
+// a = (r^2 + l_s^2 - l_t^2) / (2 r) along the ankle-hip line from the ankle (law of cosines) and
+// b = sqrt(l_s^2 - a^2) ahead of it (knee flexion phi_s - phi_t >= 0).
+// Divisions are by reciprocals (1 / l_s and 1 / l_t given): they cost more than the rest of the leg.
+LegDirections leg_directions(double l_t, double l_s, double inv_t, double inv_s, double x, double z) {
+  const double r2 = x * x + z * z, r = std::sqrt(r2), inv_r = 1.0 / r;
+  const double ex = x * inv_r, ez = z * inv_r;  // unit, ankle to hip; (ez, -ex) points forward of it
+  const double a = 0.5 * (r2 + l_s * l_s - l_t * l_t) * inv_r;
   const double b = std::sqrt(l_s * l_s - a * a);
-  const double us_x = (a * ex + b * ez) / l_s, us_z = (a * ez - b * ex) / l_s;    // shank, ankle to knee
-  const double ut_x = (p.x - l_s * us_x) / l_t, ut_z = (p.z - l_s * us_z) / l_t;  // thigh, knee to hip
-  const double sin_q = us_x * ut_z - us_z * ut_x;
+  LegDirections u;
+  u.us_x = (a * ex + b * ez) * inv_s, u.us_z = (a * ez - b * ex) * inv_s;    // shank, ankle to knee
+  u.ut_x = (x - l_s * u.us_x) * inv_t, u.ut_z = (z - l_s * u.us_z) * inv_t;  // thigh, knee to hip
+  u.sin_q = u.us_x * u.ut_z - u.us_z * u.ut_x;
+  return u;
+}
 
-  LegPitches leg;
-  leg.thigh = std::atan2(ut_x, ut_z);
-  leg.shank = std::atan2(us_x, us_z);
-  leg.thigh_d = (us_x * p.xd + us_z * p.zd) / (l_t * sin_q);
-  leg.shank_d = -(ut_x * p.xd + ut_z * p.zd) / (l_s * sin_q);
+// First and second time derivatives of a leg's absolute thigh and shank pitches (rad/s, rad/s^2).
+struct LegRates {
+  double thigh_d, shank_d, thigh_dd, shank_dd;
+};
+
+// p' = l_t u'(phi_t) phi_t' + l_s u'(phi_s) phi_s', u' = (cos, -sin); dotting with u(phi_s) and
+// u(phi_t) (u(a).u'(b) = sin(a - b)) gives phi_t' = u_s.p' / (l_t sin q), phi_s' = -u_t.p' / (l_s sin q).
+// Accelerations: the same with p' replaced by w = p'' + l_t u_t phi_t'^2 + l_s u_s phi_s'^2.
+LegRates leg_rates(double l_t, double l_s, double inv_t, double inv_s, const LegDirections& u, const PathPoint& p) {
+  const double inv_sin = 1.0 / u.sin_q, k_t = inv_sin * inv_t, k_s = inv_sin * inv_s;
+  LegRates leg;
+  leg.thigh_d = (u.us_x * p.xd + u.us_z * p.zd) * k_t;
+  leg.shank_d = -(u.ut_x * p.xd + u.ut_z * p.zd) * k_s;
   const double t2 = l_t * leg.thigh_d * leg.thigh_d, s2 = l_s * leg.shank_d * leg.shank_d;
-  const double wx = p.xdd + t2 * ut_x + s2 * us_x, wz = p.zdd + t2 * ut_z + s2 * us_z;
-  leg.thigh_dd = (us_x * wx + us_z * wz) / (l_t * sin_q);
-  leg.shank_dd = -(ut_x * wx + ut_z * wz) / (l_s * sin_q);
+  const double wx = p.xdd + t2 * u.ut_x + s2 * u.us_x, wz = p.zdd + t2 * u.ut_z + s2 * u.us_z;
+  leg.thigh_dd = (u.us_x * wx + u.us_z * wz) * k_t;
+  leg.shank_dd = -(u.ut_x * wx + u.ut_z * wz) * k_s;
   return leg;
 }
 
 // URDF angles of a leg with a level pelvis and a flat foot: hip = thigh - pelvis = thigh,
-// knee = shank - thigh, ankle = foot - shank = -shank.
-void put_leg(const LegPitches& leg, int hip, int knee, int ankle, LegJoints& out) {
-  out.q[hip] = leg.thigh;
-  out.q[knee] = leg.shank - leg.thigh;
-  out.q[ankle] = -leg.shank;
+// knee = shank - thigh, ankle = foot - shank = -shank. Their cosines and sines by angle addition,
+// from the directions without trigonometry: cos(shank - thigh) = u_s . u_t, sin(shank - thigh) = sin q.
+void put_rotations(const LegDirections& u, int hip, int knee, int ankle, LegJoints& out) {
+  out.cos_q[hip] = u.ut_z, out.sin_q[hip] = u.ut_x;
+  out.cos_q[knee] = u.us_z * u.ut_z + u.us_x * u.ut_x, out.sin_q[knee] = u.sin_q;
+  out.cos_q[ankle] = u.us_z, out.sin_q[ankle] = -u.us_x;
+}
+
+void put_angles(const LegDirections& u, int hip, int knee, int ankle, LegJoints& out) {
+  const double thigh = std::atan2(u.ut_x, u.ut_z), shank = std::atan2(u.us_x, u.us_z);
+  out.q[hip] = thigh;
+  out.q[knee] = shank - thigh;
+  out.q[ankle] = -shank;
+}
+
+void put_rates(const LegRates& leg, int hip, int knee, int ankle, LegJoints& out) {
   out.qd[hip] = leg.thigh_d;
   out.qd[knee] = leg.shank_d - leg.thigh_d;
   out.qd[ankle] = -leg.shank_d;
@@ -432,23 +455,40 @@ void check_gait(const HumanGait& gait) {
 const char* const kJointNames[6] = {"support ankle", "support knee", "support hip",
                                     "swing hip",     "swing knee",   "swing ankle"};
 
+// A joint's range [low, high] (rad) as its middle m and half-width w: q is inside when
+// cos(q - m) = cos q cos m + sin q sin m >= cos w, for q within pi of m (the inverse kinematics' angles are).
+struct JointRange {
+  double low, high, cos_middle, sin_middle, cos_half_width;
+  JointRange(double lo, double hi)
+      : low(lo),
+        high(hi),
+        cos_middle(std::cos(0.5 * (lo + hi))),
+        sin_middle(std::sin(0.5 * (lo + hi))),
+        cos_half_width(std::cos(0.5 * (hi - lo))) {}
+  bool contains(double cos_q, double sin_q) const {
+    return cos_q * cos_middle + sin_q * sin_middle >= cos_half_width;  // false for NaN
+  }
+};
+
 // Every joint inside its limit at every checked phase, or ParameterError ("step_length") naming the first
-// that is not.
+// that is not. Checked on cos q and sin q, so the 2001 phases cost no atan2.
 void check_joint_limits(const LegMotion& motion) {
-  const double low[6] = {-LegMotion::kAnkleLimit, LegMotion::kKneeMin, -LegMotion::kHipLimit,
-                         -LegMotion::kHipLimit,   LegMotion::kKneeMin, -LegMotion::kAnkleLimit};
-  const double high[6] = {LegMotion::kAnkleLimit, LegMotion::kKneeMax, LegMotion::kHipLimit,
-                          LegMotion::kHipLimit,   LegMotion::kKneeMax, LegMotion::kAnkleLimit};
+  const JointRange ankle(-LegMotion::kAnkleLimit, LegMotion::kAnkleLimit);
+  const JointRange knee(LegMotion::kKneeMin, LegMotion::kKneeMax), hip(-LegMotion::kHipLimit, LegMotion::kHipLimit);
+  const JointRange* const range[6] = {&ankle, &knee, &hip, &hip, &knee, &ankle};
   LegJoints joints;
   for (int k = 0; k < kCheckSamples; ++k) {
     const double s = k / double(kCheckSamples - 1);
-    motion.at(s * motion.step_period(), joints);
-    for (int j = 0; j < 6; ++j)
-      if (!(joints.q[j] >= low[j] && joints.q[j] <= high[j]))
-        throw ParameterError("step_length", "step_length = " + number(motion.step_length()) + " m takes the " +
-                                                kJointNames[j] + " to " + number(joints.q[j]) +
-                                                " rad at s = " + number(s) + ", outside [" + number(low[j]) + ", " +
-                                                number(high[j]) + "] rad for this LegGeometry");
+    motion.at(s * motion.step_period(), joints, LegOutput::rotations);
+    for (int j = 0; j < 6; ++j) {
+      const JointRange& r = *range[j];
+      if (r.contains(joints.cos_q[j], joints.sin_q[j])) continue;
+      motion.at(s * motion.step_period(), joints);
+      throw ParameterError("step_length", "step_length = " + number(motion.step_length()) + " m takes the " +
+                                              kJointNames[j] + " to " + number(joints.q[j]) +
+                                              " rad at s = " + number(s) + ", outside [" + number(r.low) + ", " +
+                                              number(r.high) + "] rad for this LegGeometry");
+    }
   }
 }
 
@@ -463,6 +503,8 @@ LegMotion::LegMotion(const LegGeometry& geometry, const HumanGait& gait, double 
       rate_(1.0 / step_period),
       thigh_(geometry.thigh),
       shank_(geometry.shank),
+      inv_thigh_(1.0 / geometry.thigh),
+      inv_shank_(1.0 / geometry.shank),
       ankle_x_(geometry.ankle_from_sole.x()),
       ankle_z_(geometry.ankle_from_sole.z()),
       pelvis_to_hip_x_(geometry.hip_from_pelvis.x()),
@@ -496,16 +538,23 @@ PathPoint LegMotion::pelvis(double t) const {
 
 PathPoint LegMotion::swing_sole(double t) const { return path_point(sole_x_, sole_z_, t * rate_, rate_); }
 
-void LegMotion::at(double t, LegJoints& out) const {
+void LegMotion::put_leg(const PathPoint& p, int hip, int knee, int ankle, LegOutput what, LegJoints& out) const {
+  const LegDirections u = leg_directions(thigh_, shank_, inv_thigh_, inv_shank_, p.x, p.z);
+  put_rotations(u, hip, knee, ankle, out);
+  if (what == LegOutput::rotations) return;
+  if (what == LegOutput::all) put_angles(u, hip, knee, ankle, out);
+  put_rates(leg_rates(thigh_, shank_, inv_thigh_, inv_shank_, u, p), hip, knee, ankle, out);
+}
+
+void LegMotion::at(double t, LegJoints& out, LegOutput what) const {
   const PathPoint hip = hip_path(t);
   PathPoint swing_ankle = swing_sole(t);  // flat foot: the ankle rides at a fixed offset from the sole
   swing_ankle.x += ankle_x_;
   swing_ankle.z += ankle_z_;
   const PathPoint support_ankle{ankle_x_, ankle_z_, 0.0, 0.0, 0.0, 0.0};
-  put_leg(leg_inverse_kinematics(thigh_, shank_, minus(hip, support_ankle)), leg_joint::support_hip,
-          leg_joint::support_knee, leg_joint::support_ankle, out);
-  put_leg(leg_inverse_kinematics(thigh_, shank_, minus(hip, swing_ankle)), leg_joint::swing_hip, leg_joint::swing_knee,
-          leg_joint::swing_ankle, out);
+  put_leg(minus(hip, support_ankle), leg_joint::support_hip, leg_joint::support_knee, leg_joint::support_ankle, what,
+          out);
+  put_leg(minus(hip, swing_ankle), leg_joint::swing_hip, leg_joint::swing_knee, leg_joint::swing_ankle, what, out);
 }
 
 }  // namespace bopbop

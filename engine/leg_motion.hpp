@@ -50,10 +50,15 @@ struct HumanGait {
 HumanGait load_human_gait(const std::string& csv_path);
 
 /// Support ankle, support knee, support hip, swing hip, swing knee, swing ankle: URDF angles (rad), their
-/// rates (rad/s) and accelerations (rad/s^2).
+/// rates (rad/s) and accelerations (rad/s^2), and the angles' cosines and sines.
 struct LegJoints {
-  Eigen::Matrix<double, 6, 1> q, qd, qdd;  // rad, rad/s, rad/s^2; indexed by leg_joint
+  using Vector = Eigen::Matrix<double, 6, 1>;  // indexed by leg_joint
+  Vector q, qd, qdd;                           // rad, rad/s, rad/s^2
+  Vector cos_q, sin_q;                         // cos q and sin q, from the inverse kinematics without trigonometry
 };
+/// What LegMotion::at() writes: everything; everything but q itself (four atan2 fewer: the frames
+/// of the links need only cos q and sin q); or cos q and sin q alone (the joint-limit check).
+enum class LegOutput { all, without_angles, rotations };
 /// Indices into LegJoints' vectors (TreeDof already owns the bare names).
 namespace leg_joint {
 enum : int { support_ankle, support_knee, support_hip, swing_hip, swing_knee, swing_ankle };
@@ -85,8 +90,9 @@ class LegMotion {
   ///   outside [kMinPeriod, kMaxPeriod] (s).
   LegMotion(const LegGeometry& geometry, const HumanGait& gait, double step_length, double step_period);
 
-  /// The six joints at time t (s), 0 <= t <= T (outside, the polynomials extrapolate). Throws nothing.
-  void at(double t, LegJoints& out) const;
+  /// The six joints at time t (s), 0 <= t <= T (outside, the polynomials extrapolate); what
+  /// LegOutput leaves out is left as it was. Throws nothing.
+  void at(double t, LegJoints& out, LegOutput what = LegOutput::all) const;
   /// The pelvis origin (the hip-line centre for BopBop) at t (s), sagittal, support-foot frame.
   PathPoint pelvis(double t) const;
   /// The swing sole centre at t (s), sagittal, support-foot frame.
@@ -114,9 +120,12 @@ class LegMotion {
 
  private:
   PathPoint hip_path(double t) const;
+  // One leg's joints hip, knee, ankle of out, for its hip at p from its ankle (m, m/s, m/s^2).
+  void put_leg(const PathPoint& p, int hip, int knee, int ankle, LegOutput what, LegJoints& out) const;
 
   double length_, period_, rate_;  // rate_ = 1 / T = ds/dt
   double thigh_, shank_;
+  double inv_thigh_, inv_shank_;                     // 1 / thigh_, 1 / shank_: the inverse kinematics multiplies
   double ankle_x_, ankle_z_;                         // LegGeometry::ankle_from_sole, sagittal
   double pelvis_to_hip_x_, pelvis_to_hip_z_;         // LegGeometry::hip_from_pelvis, sagittal (zero for BopBop)
   PhasePolynomial hip_x_, hip_z_, sole_x_, sole_z_;  // m, functions of s

@@ -272,6 +272,25 @@ TEST_P(LegMotionCase, JointLimitsHold) {
   }
 }
 
+TEST_P(LegMotionCase, CosinesAndSinesAreThoseOfTheAngles) {
+  for (int k = 0; k <= kGrid; ++k) {
+    const LegJoints j = at_phase(phase(k));
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_NEAR(j.cos_q[i], std::cos(j.q[i]), 1e-14) << "joint " << i << " s=" << phase(k);
+      EXPECT_NEAR(j.sin_q[i], std::sin(j.q[i]), 1e-14) << "joint " << i << " s=" << phase(k);
+    }
+    // Without the angles, the rest is the same and q is left alone.
+    LegJoints without;
+    without.q.setConstant(7.0);
+    motion_.at(phase(k) * period(), without, LegOutput::without_angles);
+    EXPECT_EQ(without.q, LegJoints::Vector::Constant(7.0));
+    EXPECT_EQ(without.qd, j.qd);
+    EXPECT_EQ(without.qdd, j.qdd);
+    EXPECT_EQ(without.cos_q, j.cos_q);
+    EXPECT_EQ(without.sin_q, j.sin_q);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AcrossTheSupportedRanges, LegMotionCase, testing::ValuesIn(cases()), case_name);
 
 // ---- Human shape, against the data file read here -----------------------------------------------
@@ -393,6 +412,21 @@ TEST(LegMotionArguments, OutOfRangeLengthOrPeriodIsRefusedByName) {
   expect_invalid(kReferenceLength, 0.29, "step_period");  // just under kMinPeriod
   expect_invalid(kReferenceLength, 2.01, "step_period");  // just over kMaxPeriod
   expect_invalid(kReferenceLength, 0.0, "step_period");
+}
+
+TEST(LegMotionArguments, AJointPastItsLimitIsRefusedNamingTheJointAndTheAngle) {
+  // A thigh 1.6 times as long: at 0.8 leg lengths the swing ankle passes -0.8 rad by 0.4 mrad
+  // just after lift-off, inside the step (the ankle's -0.80037 rad, by atan2, at s = 0.1875).
+  LegGeometry g = body(1.0);
+  g.thigh *= 1.6;
+  try {
+    LegMotion motion(g, gait(), 0.8 * (g.thigh + g.shank), kReferencePeriod);
+    ADD_FAILURE() << "accepted a swing ankle past its limit";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), "step_length");
+    EXPECT_NE(std::string(e.what()).find("swing ankle to -0.800371 rad at s = 0.1875"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(LegMotion(g, gait(), 0.7 * (g.thigh + g.shank), kReferencePeriod));
 }
 
 TEST(HumanGaitFile, LoadsTheShippedCycle) {
