@@ -4,39 +4,62 @@
 
 namespace bopbop {
 
-// R * Rot(axis, q). BopBop's joints turn about a frame axis, where this touches two columns
-// (12 flops) instead of a full product; q = 0 (the still pseudo-joints) costs nothing.
-Mat3 rotate(const Mat3& R, const Vec3& axis, double q) {
-  if (q == 0.0) return R;
+namespace {
+
+// out = R Rot(axis, q) from c = cos q, s = sin q (out not R). BopBop's joints turn about a frame
+// axis, where this touches two columns (12 flops) instead of a full product.
+void rotate_into(const Mat3& R, const Vec3& axis, double c, double s, Mat3& out) {
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     if (axis[j] != 0.0 || axis[k] != 0.0) continue;
-    // Rot(e_i, a) takes e_j to c e_j + s e_k and e_k to -s e_j + c e_k.
-    const double a = axis[i] * q, c = std::cos(a), sn = std::sin(a);
-    Mat3 out;
+    // Rot(e_i, a) takes e_j to c e_j + s e_k and e_k to -s e_j + c e_k; a = axis_i q, axis_i = +-1.
+    const double sn = axis[i] * s;
     out.col(i) = R.col(i);
     out.col(j) = c * R.col(j) + sn * R.col(k);
     out.col(k) = c * R.col(k) - sn * R.col(j);
-    return out;
+    return;
   }
-  return R * Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  out = R * Eigen::AngleAxisd(std::atan2(s, c), axis).toRotationMatrix();  // any other axis
+}
+
+const LinkState kFloor{};  // the support-foot frame, the parent of the tree's root
+
+}  // namespace
+
+Mat3 rotate(const Mat3& R, const Vec3& axis, double c, double s) {
+  Mat3 out;
+  rotate_into(R, axis, c, s, out);
+  return out;
+}
+
+Mat3 rotate(const Mat3& R, const Vec3& axis, double q) {
+  return q == 0.0 ? R : rotate(R, axis, std::cos(q), std::sin(q));  // q = 0: the still pseudo-joints
 }
 
 void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin, int begin, int end) {
+  VecN c = VecN::Ones(), s = VecN::Zero();
+  for (int j = begin; j < end; ++j) {
+    c[j] = std::cos(q[j]);
+    s[j] = std::sin(q[j]);
+  }
+  link_frames(tree, c, s, kin, begin, end);
+}
+
+void link_frames(const SupportTree& tree, const VecN& cos_q, const VecN& sin_q, TreeKinematics& kin, int begin,
+                 int end) {
   for (int j = begin; j < end; ++j) {
     const TreeBody& b = tree.body[j];
     LinkState& s = kin.link[j];
-    Mat3 R_parent = Mat3::Identity();
-    Vec3 p_parent = Vec3::Zero();
-    if (b.parent >= 0) {
-      R_parent = kin.link[b.parent].R;
-      p_parent = kin.link[b.parent].origin;
+    const LinkState& p = b.parent >= 0 ? kin.link[b.parent] : kFloor;
+    s.origin = p.origin + p.R * b.placement.translation();
+    if (b.placement.linear() == Mat3::Identity()) {  // placements are rarely rotated: skip the product then
+      s.axis = p.R * b.axis;
+      rotate_into(p.R, b.axis, cos_q[j], sin_q[j], s.R);
+    } else {
+      const Mat3 R_joint = p.R * b.placement.linear();  // joint frame at q_j = 0
+      s.axis = R_joint * b.axis;
+      rotate_into(R_joint, b.axis, cos_q[j], sin_q[j], s.R);
     }
-    // joint frame at q_j = 0 (placements are rarely rotated: skip the product then)
-    const Mat3 R_joint = b.placement.linear() == Mat3::Identity() ? R_parent : Mat3(R_parent * b.placement.linear());
-    s.origin = p_parent + R_parent * b.placement.translation();
-    s.axis = R_joint * b.axis;
-    s.R = rotate(R_joint, b.axis, q[j]);
     s.com = s.origin + s.R * b.inertia.com;
   }
 }
@@ -46,18 +69,11 @@ void link_accelerations(const SupportTree& tree, const VecN& qd, const VecN& qdd
   for (int j = begin; j < end; ++j) {
     const TreeBody& b = tree.body[j];
     LinkState& s = kin.link[j];
-    Vec3 w_p = Vec3::Zero(), alpha_p = Vec3::Zero(), a_p = Vec3::Zero(), Z_p = s.origin;
-    if (b.parent >= 0) {
-      const LinkState& p = kin.link[b.parent];
-      w_p = p.omega;
-      alpha_p = p.alpha;
-      Z_p = p.origin;
-      a_p = p.acc_origin;
-    }
-    const Vec3 r = s.origin - Z_p;  // joint centre, fixed on the parent body
-    s.acc_origin = a_p + alpha_p.cross(r) + w_p.cross(w_p.cross(r));
-    s.omega = w_p + s.axis * qd[j];
-    s.alpha = alpha_p + s.axis * qdd[j] + w_p.cross(s.axis * qd[j]);
+    const LinkState& p = b.parent >= 0 ? kin.link[b.parent] : kFloor;
+    const Vec3 r = s.origin - p.origin;  // joint centre, fixed on the parent body
+    s.acc_origin = p.acc_origin + p.alpha.cross(r) + p.omega.cross(p.omega.cross(r));
+    s.omega = p.omega + s.axis * qd[j];
+    s.alpha = p.alpha + s.axis * qdd[j] + p.omega.cross(s.axis * qd[j]);
     const Vec3 c = s.com - s.origin;
     s.acc_com = s.acc_origin + s.alpha.cross(c) + s.omega.cross(s.omega.cross(c));
   }

@@ -29,8 +29,10 @@ struct TreeKinematics {
   std::array<LinkState, kDof> link;
 };
 
-/// R * Rot(axis, q), cheap for a frame axis (two columns touched) and free for q = 0.
-/// `axis` unit, q in rad. Throws nothing.
+/// R * Rot(axis, q) from cos q and sin q: two columns touched for a frame axis (BopBop's).
+/// `axis` unit. Throws nothing.
+Mat3 rotate(const Mat3& R, const Vec3& axis, double cos_q, double sin_q);
+/// The same from q (rad), free for q = 0. Throws nothing.
 Mat3 rotate(const Mat3& R, const Vec3& axis, double q);
 
 /// Stages 1 and 2: frames of every body for joint angles q (stage 1 is q = 0: the placements).
@@ -38,6 +40,10 @@ Mat3 rotate(const Mat3& R, const Vec3& axis, double q);
 /// Bodies [begin, end) only: the others must already hold this q's frames (their parents' at least).
 /// \param[in] q The tree's joint angles (dim kDof, rad). Writes R, origin, axis and com; throws nothing.
 void link_frames(const SupportTree& tree, const VecN& q, TreeKinematics& kin, int begin = 0, int end = kDof);
+/// The same from the angles' cosines and sines (dim kDof each), for callers that have them without
+/// trigonometry (the prescribed legs: LegJoints::cos_q, sin_q).
+void link_frames(const SupportTree& tree, const VecN& cos_q, const VecN& sin_q, TreeKinematics& kin, int begin = 0,
+                 int end = kDof);
 
 /// The rotational inertias in the support-foot frame, J_world = R J R^T (kg m^2), after
 /// link_frames. Throws nothing.

@@ -47,6 +47,27 @@ void TrunkSystem::tree_state(double t, const Vec2& qx, const Vec2& qxd, const Ve
   assemble(legs, qx, qxd, qxdd, q, qd, qdd);
 }
 
+void TrunkSystem::prescribe_legs(double t) {
+  LegJoints legs;
+  legs_.at(t, legs, LegOutput::without_angles);  // the frames need cos q and sin q only
+  for (int k = 0; k < 6; ++k) {
+    cos_q_[kPrescribed[k]] = legs.cos_q[k];
+    sin_q_[kPrescribed[k]] = legs.sin_q[k];
+    qd_[kPrescribed[k]] = legs.qd[k];
+    qdd_[kPrescribed[k]] = legs.qdd[k];
+  }
+  // The support leg up to the pelvis, then the swing leg hanging from it: no trunk body between.
+  const auto [trunk_begin, trunk_end] = kCompensatingBodies;
+  const Vec3& p = zmp_at(t);
+  legs_moment_ = Vec3::Zero();
+  for (const auto& [begin, end] : {std::pair{0, trunk_begin}, std::pair{trunk_end, kDof}}) {
+    link_frames(tree_, cos_q_, sin_q_, kin_, begin, end);
+    link_accelerations(tree_, qd_, qdd_, kin_, begin, end);
+    legs_moment_ += zmp_moment(tree_, kin_, p, begin, end);
+  }
+  kin_time_ = t;
+}
+
 bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qxdd) {
   ++evaluations_;
   if (!(qx.lpNorm<Eigen::Infinity>() < kFallen)) {  // NaN included
@@ -55,27 +76,30 @@ bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qx
     failure_ = out.str();
     return false;
   }
-  // Only the waist bodies depend on the trunk's state: at the time of the previous call (the
-  // perturbed copies of a sensitivity bundle) the legs' motion and kinematics are still here.
-  const bool same_legs = t == kin_time_;
-  if (!same_legs) legs_.at(t, legs_at_);
-  VecN q, qd, qdd;
-  assemble(legs_at_, qx, qxd, Vec2::Zero(), q, qd, qdd);  // q̈x = 0: equation 10 collects its terms in Phi
-  const int begin = same_legs ? kCompensatingBodies.first : 0, end = same_legs ? kCompensatingBodies.second : kDof;
-  link_frames(tree_, q, kin_, begin, end);
-  link_accelerations(tree_, qd, qdd, kin_, begin, end);
-  kin_time_ = t;
-  zmp_equations(tree_, kin_, zmp_at(t), eq_);
+  // Only the trunk's bodies depend on the trunk's state: at the time of the previous call (the
+  // perturbed copies of a sensitivity bundle) the legs' part is still here.
+  if (t != kin_time_) prescribe_legs(t);
+  for (int j = 0; j < 2; ++j) {
+    cos_q_[kCompensating[j]] = std::cos(qx[j]);
+    sin_q_[kCompensating[j]] = std::sin(qx[j]);
+    qd_[kCompensating[j]] = qxd[j];  // and q̈x = 0: equation 10 collects its terms in Phi
+  }
+  const auto [begin, end] = kCompensatingBodies;
+  link_frames(tree_, cos_q_, sin_q_, kin_, begin, end);
+  link_accelerations(tree_, qd_, qdd_, kin_, begin, end);
+  const Vec3& p = zmp_at(t);
+  const Mat2 Phi = zmp_matrix(tree_, kin_, p, begin, end);
+  const Vec2 phi = (legs_moment_ + zmp_moment(tree_, kin_, p, begin, end)).head<2>();
   // Phi is singular when the trunk's accelerations cannot move the ZMP in some direction.
-  const double det = eq_.Phi.determinant();
-  if (!(std::abs(det) > 1e-12 * eq_.Phi.squaredNorm()) || !std::isfinite(det)) {
+  const double det = Phi.determinant();
+  if (!(std::abs(det) > 1e-12 * Phi.squaredNorm()) || !std::isfinite(det)) {
     std::ostringstream out;
     out << "the ZMP equations are singular (det Phi = " << det << ") at t = " << t << " s with waist pitch " << qx[0]
         << " rad, waist roll " << qx[1] << " rad";
     failure_ = out.str();
     return false;
   }
-  qxdd = -eq_.Phi.inverse() * eq_.phi;  // 2 by 2: closed form
+  qxdd = -Phi.inverse() * phi;  // 2 by 2: closed form
   return true;
 }
 

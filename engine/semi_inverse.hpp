@@ -53,15 +53,19 @@ class TrunkSystem {
   long evaluations() const { return evaluations_; }
 
  private:
+  // The legs at t: their joints in cos_q_, sin_q_, qd_, qdd_, the frames and accelerations of
+  // every body but the trunk's in kin_, and those bodies' part of equation 9's moment.
+  void prescribe_legs(double t);
+
   const SupportTree& tree_;
   const LegMotion& legs_;
   int segments_ = 0;
   std::array<double, GaitParameters::kMaxSegments> breakpoint_{};
   std::array<Vec3, GaitParameters::kMaxSegments> zmp_;
   TreeKinematics kin_;
-  LegJoints legs_at_;
-  double kin_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of legs_at_ and kin_'s leg bodies
-  ZmpEquations eq_;
+  VecN cos_q_ = VecN::Ones(), sin_q_ = VecN::Zero(), qd_ = VecN::Zero(), qdd_ = VecN::Zero();  // tree order
+  Vec3 legs_moment_ = Vec3::Zero();  // N m: sum over the legs' bodies of p_i^ZMP x F^L_i + M^L_i
+  double kin_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of the legs' part of all these
   std::string failure_;
   long evaluations_ = 0;
 };

@@ -25,6 +25,15 @@ struct ZmpEquations {
 /// p_zmp: the ZMP in the support-foot frame (m). Throws nothing.
 void zmp_equations(const SupportTree& tree, const TreeKinematics& kin, const Vec3& p_zmp, ZmpEquations& eq);
 
+/// The part of equation 9's moment that bodies [begin, end) give, sum_i (p_i^ZMP x F^L_i + M^L_i)
+/// (N m, support-foot frame, all three components), with kin as for zmp_equations(): phi is the
+/// horizontal part of its sum over every body. Throws nothing.
+Vec3 zmp_moment(const SupportTree& tree, const TreeKinematics& kin, const Vec3& p_zmp, int begin = 0, int end = kDof);
+
+/// Phi (kg m^2) from bodies [begin, end), which must hold every body a compensating joint carries
+/// (kCompensatingBodies of semi_inverse.hpp for BopBop); kin as for zmp_equations(). Throws nothing.
+Mat2 zmp_matrix(const SupportTree& tree, const TreeKinematics& kin, const Vec3& p_zmp, int begin = 0, int end = kDof);
+
 /// The point on the floor (z = 0) where the floor's wrench has no horizontal moment:
 /// x = -n_y / f_z, y = n_x / f_z (m), from the wrench [n (N m) about the origin; f (N)] on the
 /// robot, support-foot frame. Not finite when f_z = 0; throws nothing.
