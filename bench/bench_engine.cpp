@@ -22,15 +22,17 @@ VecN some_state(double scale) {
   return v;
 }
 
-// One right-hand side of the semi-inverse system: leg motion, frames, accelerations, equation 10.
+// One right-hand side of the semi-inverse system: leg motion, frames, accelerations, equation 10,
+// at instants never visited before (each lap of the step starts a little later, so the system
+// remembers none of them).
 void BM_SemiInverseRhs(benchmark::State& state) {
   const GaitParameters gait;
   const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
   TrunkSystem system(robot().model.support_tree(Side::right), legs, gait.zmp_schedule);
   Vec2 qx(0.1, -0.05), qxd(0.2, 0.3), qxdd;
-  double t = 0.0;
+  double t = 0.0, lap = 0.0;
   for (auto _ : state) {
-    t = t > 0.7 ? 0.0 : t + 1e-3;
+    t = t > 0.7 ? (lap += 1.3e-7) : t + 1e-3;
     benchmark::DoNotOptimize(system(t, qx, qxd, qxdd));
     benchmark::DoNotOptimize(qxdd);
   }

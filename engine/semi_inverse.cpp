@@ -1,12 +1,19 @@
 #include "semi_inverse.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 
 namespace bopbop {
 
 TrunkSystem::TrunkSystem(const SupportTree& tree, const LegMotion& legs, const ZmpSchedule& schedule)
-    : tree_(tree), legs_(legs), segments_(static_cast<int>(schedule.size())) {
+    : tree_(tree),
+      legs_(legs),
+      segments_(static_cast<int>(schedule.size())),
+      pelvis_(tree.body[kCompensatingBodies.first].parent),
+      remembered_t_(kRememberedInstants, std::numeric_limits<double>::quiet_NaN()),
+      remembered_(new LegsAtInstant[kRememberedInstants]) {
   for (int i = 0; i < segments_; ++i) {
     breakpoint_[i] = schedule[i].until * legs.step_period();
     zmp_[i] = zmp_point(schedule[i], tree.support);
@@ -47,6 +54,14 @@ void TrunkSystem::tree_state(double t, const Vec2& qx, const Vec2& qxd, const Ve
   assemble(legs, qx, qxd, qxdd, q, qd, qdd);
 }
 
+std::size_t TrunkSystem::slot(double t) const {
+  std::uint64_t bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  constexpr int kShift = 64 - 11;  // log2(kRememberedInstants) = 11
+  static_assert(kRememberedInstants == 1 << (64 - kShift));
+  return static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ull) >> kShift);  // Fibonacci hashing
+}
+
 void TrunkSystem::prescribe_legs(double t) {
   LegJoints legs;
   legs_.at(t, legs, LegOutput::without_angles);  // the frames need cos q and sin q only
@@ -66,6 +81,24 @@ void TrunkSystem::prescribe_legs(double t) {
     legs_moment_ += zmp_moment(tree_, kin_, p, begin, end);
   }
   kin_time_ = t;
+  const LinkState& pelvis = kin_.link[pelvis_];
+  const std::size_t i = slot(t);
+  remembered_t_[i] = t;
+  remembered_[i] = {pelvis.R, pelvis.origin, pelvis.omega, pelvis.alpha, pelvis.acc_origin, legs_moment_};
+}
+
+// The legs' part at t from remembered_ if it is there (the other leg bodies of kin_ are left as
+// they were: the trunk's bodies read only the pelvis).
+bool TrunkSystem::recall_legs(double t) {
+  const std::size_t i = slot(t);
+  if (!(remembered_t_[i] == t)) return false;
+  const LegsAtInstant& s = remembered_[i];
+  LinkState& pelvis = kin_.link[pelvis_];
+  pelvis.R = s.R, pelvis.origin = s.origin, pelvis.omega = s.omega, pelvis.alpha = s.alpha;
+  pelvis.acc_origin = s.acc_origin;
+  legs_moment_ = s.moment;
+  kin_time_ = t;
+  return true;
 }
 
 bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qxdd) {
@@ -77,8 +110,12 @@ bool TrunkSystem::operator()(double t, const Vec2& qx, const Vec2& qxd, Vec2& qx
     return false;
   }
   // Only the trunk's bodies depend on the trunk's state: at the time of the previous call (the
-  // perturbed copies of a sensitivity bundle) the legs' part is still here.
-  if (t != kin_time_) prescribe_legs(t);
+  // perturbed copies of a sensitivity bundle) the legs' part is still here, and at an instant an
+  // earlier flow evaluated it is remembered.
+  if (t == kin_time_ || recall_legs(t))
+    ++legs_reused_;
+  else
+    prescribe_legs(t);
   for (int j = 0; j < 2; ++j) {
     cos_q_[kCompensating[j]] = std::cos(qx[j]);
     sin_q_[kCompensating[j]] = std::sin(qx[j]);

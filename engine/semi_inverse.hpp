@@ -6,8 +6,10 @@
 #include "zmp.hpp"
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace bopbop {
 
@@ -51,11 +53,30 @@ class TrunkSystem {
   const std::string& failure() const { return failure_; }
   /// Calls so far: the cost of a solve.
   long evaluations() const { return evaluations_; }
+  /// Calls at an instant whose legs' part was computed or remembered already (a sensitivity
+  /// bundle's perturbed copies, and flows whose steps fall where an earlier flow's did).
+  long legs_reused() const { return legs_reused_; }
+
+  /// Instants whose legs' part is remembered: a flow clipped to the sample grid evaluates about
+  /// 1,450 on the reference gait, and one started close to it lands on most of the same instants.
+  static constexpr int kRememberedInstants = 2048;
 
  private:
+  // What the trunk's bodies need of the rest of the tree at an instant: the frame and motion of
+  // the body they hang from (the pelvis) and the other bodies' part of equation 9's moment.
+  struct LegsAtInstant {
+    Mat3 R;                                 // the pelvis' orientation
+    Vec3 origin, omega, alpha, acc_origin;  // m, rad/s, rad/s^2, m/s^2
+    Vec3 moment;                            // N m
+  };
+
   // The legs at t: their joints in cos_q_, sin_q_, qd_, qdd_, the frames and accelerations of
   // every body but the trunk's in kin_, and those bodies' part of equation 9's moment.
   void prescribe_legs(double t);
+  // The slot of remembered_ that instant t may occupy (direct-mapped by its bits).
+  std::size_t slot(double t) const;
+  // The legs' part at t from remembered_, when it is there.
+  bool recall_legs(double t);
 
   const SupportTree& tree_;
   const LegMotion& legs_;
@@ -66,8 +87,13 @@ class TrunkSystem {
   VecN cos_q_ = VecN::Ones(), sin_q_ = VecN::Zero(), qd_ = VecN::Zero(), qdd_ = VecN::Zero();  // tree order
   Vec3 legs_moment_ = Vec3::Zero();  // N m: sum over the legs' bodies of p_i^ZMP x F^L_i + M^L_i
   double kin_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of the legs' part of all these
+  int pelvis_;                                                  // the tree body the trunk's bodies hang from
+  // kRememberedInstants each, allocated once: the instant each slot holds (s, NaN for none), and
+  // what it holds (left uninitialised until used: only the slots a solve visits are touched).
+  std::vector<double> remembered_t_;
+  std::unique_ptr<LegsAtInstant[]> remembered_;
   std::string failure_;
-  long evaluations_ = 0;
+  long evaluations_ = 0, legs_reused_ = 0;
 };
 
 }  // namespace bopbop

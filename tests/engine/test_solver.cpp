@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace bopbop;
 
@@ -227,6 +229,59 @@ TEST(Solver, WarmStartReachesTheSameGaitAsAColdStart) {
   const Solution warm = solve_gait(robot().model, robot().human, g, o);
   EXPECT_LT((warm.initial_state - cold.initial_state).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT(2 * warm.summary.evaluations, cold.summary.evaluations) << "a warm start should cost far less";
+}
+
+TEST(Solver, WarmStartsFromNeighboursAroundAGaitReachItsColdSolution) {
+  // Neighbours in every parameter a caller changes (sweeps, sliders, planned gait changes): each
+  // warm solve must prove its own convergence and land on the cold solve's gait.
+  GaitParameters g;
+  g.step_length = 0.25;  // m
+  g.step_period = 0.8;   // s
+  SolveOptions o;
+  o.rate = 50.0;  // Hz: coarse samples, since the initial states and the trunk's samples are compared
+  const Solution cold = solve_gait(robot().model, robot().human, g, o);
+  std::vector<GaitParameters> neighbours;
+  for (double dL : {-0.02, -0.005, 0.005, 0.02}) {
+    neighbours.push_back(g);
+    neighbours.back().step_length += dL;
+  }
+  for (double dT : {-0.05, 0.05}) {
+    neighbours.push_back(g);
+    neighbours.back().step_period += dT;
+  }
+  neighbours.push_back(g);
+  neighbours.back().zmp_schedule[1].x += 0.01;  // m: the single-support segment 1 cm further forward
+  for (const GaitParameters& n : neighbours) {
+    const Solution from = solve_gait(robot().model, robot().human, n, o);
+    o.warm_start = &from;
+    const Solution warm = solve_gait(robot().model, robot().human, g, o);
+    o.warm_start = nullptr;
+    const std::string which = "from T " + std::to_string(n.step_period) + " L " + std::to_string(n.step_length) +
+                              " ZMP x " + std::to_string(n.zmp_schedule[1].x);
+    EXPECT_LE(warm.summary.residual, 1e-9) << which;
+    EXPECT_LT((warm.initial_state - cold.initial_state).cwiseAbs().maxCoeff(), 1e-8) << which;
+    ASSERT_EQ(warm.samples.size(), cold.samples.size()) << which;
+    for (std::size_t k = 0; k < warm.samples.size(); ++k)
+      for (int j : {waist_pitch, waist_roll})
+        EXPECT_NEAR(warm.samples.q[k][j], cold.samples.q[k][j], 1e-8) << which << " sample " << k;
+  }
+}
+
+TEST(Solver, AGaitWithNoSolutionIsRefusedWarmAsCold) {
+  // A massless trunk cannot move the ZMP: a neighbour's initial state and sensitivity must not
+  // make the warm start report anything but the same refusal.
+  Model m = robot().model;
+  for (Side side : {Side::right, Side::left})
+    for (int dof : {tree_waist_pitch, tree_waist_roll}) m.tree[static_cast<int>(side)].body[dof].inertia = Inertia{};
+  SolveOptions o;
+  const Solution neighbour = solve_gait(robot().model, robot().human, GaitParameters{}, o);
+  o.warm_start = &neighbour;
+  try {
+    solve_gait(m, robot().human, GaitParameters{}, o);
+    FAIL() << "solved warm with a massless trunk";
+  } catch (const InfeasibleGait& e) {
+    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Solver, OutOfRangeParametersAreRefusedNamingTheField) {

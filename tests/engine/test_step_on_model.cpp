@@ -171,3 +171,28 @@ TEST(TrunkFlow, RightHandSideEqualsTheZmpConditionByNewtonEuler) {
     }
   }
 }
+
+TEST(TrunkFlow, ARememberedInstantGivesTheRightHandSideOfAFreshOne) {
+  // TrunkSystem keeps the legs' part of the instants it has seen (kRememberedInstants slots, each
+  // instant overwriting the one in its slot): whether an instant is recalled or computed again,
+  // q̈x must be exactly what a system that never saw it gives. 3 laps of more instants than slots,
+  // so that later laps meet both recalled and overwritten ones.
+  const GaitParameters gait;
+  const LegMotion legs(robot().model.leg, robot().human, gait.step_length, gait.step_period);
+  const SupportTree& tree = robot().model.support_tree(Side::right);
+  TrunkSystem seen(tree, legs, gait.zmp_schedule);
+  constexpr int kInstants = TrunkSystem::kRememberedInstants + 500;
+  const Vec2 qxd(0.3, -0.2);
+  for (int lap = 0; lap < 3; ++lap) {
+    for (int k = 0; k < kInstants; ++k) {
+      const double t = gait.step_period * k / kInstants;
+      const Vec2 qx(0.05 * lap, -0.02 * lap);  // another trunk state each lap: only the legs' part is kept
+      Vec2 remembered, fresh;
+      ASSERT_TRUE(seen(t, qx, qxd, remembered)) << seen.failure();
+      TrunkSystem unseen(tree, legs, gait.zmp_schedule);
+      ASSERT_TRUE(unseen(t, qx, qxd, fresh)) << unseen.failure();
+      ASSERT_EQ(remembered, fresh) << "lap " << lap << " t " << t;
+    }
+  }
+  EXPECT_GT(seen.legs_reused(), 0) << "later laps should recall some instants";
+}
