@@ -124,11 +124,16 @@ bool full_step(StepFlow& flow, Vec4& z, TrunkSamples* record, double sample_inte
                      });
 }
 
+// Where shoot_single() leaves z(0) once the residual is below its tolerance: at the state whose
+// flow proved it (the full accuracy's loop, whose samples are that flow's), or one correction on
+// (a coarse loop, whose last residual still says which way the periodic gait lies).
+enum class Finish { at_proved_state, corrected };
+
 // The paper's Newton loop (equations 12 to 14): correct z(0) by (U - W)^-1 (W z(0) - z(T)) until
 // the residual is below `tolerance`. U comes from the caller (multiple shooting or a neighbouring
 // gait), is kept up to date by Broyden updates, and is measured again (internal numerical
 // differentiation) when the residual stops halving.
-void shoot_single(StepFlow& flow, const ShootingSettings& settings, double tolerance, PeriodicGait& g,
+void shoot_single(StepFlow& flow, const ShootingSettings& settings, double tolerance, Finish finish, PeriodicGait& g,
                   TrunkSamples* record = nullptr, double sample_interval = 0.0) {
   g.converged = false;
   Vec4 zT = g.initial;
@@ -145,6 +150,7 @@ void shoot_single(StepFlow& flow, const ShootingSettings& settings, double toler
     if (g.residual <= tolerance) {
       g.converged = true;
       g.sensitivity = J + Mat4(kW.asDiagonal());
+      if (finish == Finish::corrected) g.initial -= J.partialPivLu().solve(G);  // equation 14, no flow after it
       return;
     }
     if (!std::isfinite(g.residual) || ++g.iterations > settings.max_iterations) {
@@ -237,7 +243,7 @@ PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, do
     return g;
   g.initial = Z.head<4>();
   g.sensitivity = ms.step_sensitivity();
-  shoot_single(flow, settings, settings.tolerance, g, &samples, sample_interval);
+  shoot_single(flow, settings, settings.tolerance, Finish::at_proved_state, g, &samples, sample_interval);
   return g;
 }
 
@@ -248,8 +254,8 @@ PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, co
   g.sensitivity = sensitivity;
   // Inexact Newton: the first corrections need only the coarse integration's accuracy.
   StepFlow coarse = coarse_flow_of(flow, settings);
-  shoot_single(coarse, settings, 10.0 * settings.coarse_rel_tol, g);
-  if (g.converged) shoot_single(flow, settings, settings.tolerance, g, &samples, sample_interval);
+  shoot_single(coarse, settings, settings.warm_handover, Finish::corrected, g);
+  if (g.converged) shoot_single(flow, settings, settings.tolerance, Finish::at_proved_state, g, &samples, sample_interval);
   return g;
 }
 

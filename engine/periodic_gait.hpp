@@ -19,6 +19,11 @@ struct ShootingSettings {
                                  // (T/6) that the trunk's instability grows an error only a few times
   double fd_step = 1e-6;         // finite-difference perturbation of the initial state (rad, rad/s)
   double coarse_rel_tol = 1e-7;  // integration tolerance while multiple shooting closes its gaps
+  /// A warm start's periodicity residual (rad, rad/s) below which it leaves the coarse integration
+  /// for the full one. Newton with a neighbour's sensitivity gains about two digits a flow, so from
+  /// 1e-4 two full flows usually suffice; the legs' part of the second is mostly remembered from
+  /// the first (TrunkSystem), which makes it cheaper than the coarse flow it replaces.
+  double warm_handover = 1e-4;
   /// The final single shooting and the samples. rel_tol 1e-9 keeps the integration's own error
   /// on the step's end state (about 6e-10 on the reference gait) below the periodicity tolerance.
   CashKarpSettings integration = [] {
