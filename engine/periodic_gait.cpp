@@ -255,7 +255,8 @@ PeriodicGait solve_periodic(StepFlow& flow, const ShootingSettings& settings, co
   // Inexact Newton: the first corrections need only the coarse integration's accuracy.
   StepFlow coarse = coarse_flow_of(flow, settings);
   shoot_single(coarse, settings, settings.warm_handover, Finish::corrected, g);
-  if (g.converged) shoot_single(flow, settings, settings.tolerance, Finish::at_proved_state, g, &samples, sample_interval);
+  if (g.converged)
+    shoot_single(flow, settings, settings.tolerance, Finish::at_proved_state, g, &samples, sample_interval);
   return g;
 }
 
