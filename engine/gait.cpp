@@ -26,9 +26,19 @@ void check_breakpoints(const GaitParameters& gait) {
   }
 }
 
-}  // namespace
+// One coordinate of a ZMP point: finite, and within +-half (m) of the sole's centre when there is a sole.
+void check_point(const std::string& field, double value, const double* half) {
+  if (std::isfinite(value) && (!half || std::abs(value) <= *half)) return;
+  std::ostringstream out;
+  if (half)
+    out << field << " must be between " << -*half << " and " << *half << " m (inside the sole), got " << value;
+  else
+    out << field << " must be a finite number (m), got " << value;
+  throw ParameterError(field, out.str());
+}
 
-void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole) {
+// validate_zmp_schedule(schedule, *sole); with no sole, the points need only be finite.
+void check_schedule(const ZmpSchedule& schedule, const Sole* sole) {
   if (schedule.empty() || schedule.size() > GaitParameters::kMaxSegments) {
     std::ostringstream out;
     out << "zmp_schedule must have 1 to " << GaitParameters::kMaxSegments << " segments, got " << schedule.size();
@@ -43,15 +53,9 @@ void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole) {
       out << name << ".until must increase strictly within (" << previous << ", 1], got " << seg.until;
       throw ParameterError(name + ".until", out.str());
     }
-    const double hx = 0.5 * sole.length, hy = 0.5 * sole.width;
-    if (!(std::isfinite(seg.x) && std::abs(seg.x) <= hx)) {
-      out << name << ".x must be between " << -hx << " and " << hx << " m (inside the sole), got " << seg.x;
-      throw ParameterError(name + ".x", out.str());
-    }
-    if (!(std::isfinite(seg.y) && std::abs(seg.y) <= hy)) {
-      out << name << ".y must be between " << -hy << " and " << hy << " m (inside the sole), got " << seg.y;
-      throw ParameterError(name + ".y", out.str());
-    }
+    const double hx = sole ? 0.5 * sole->length : 0.0, hy = sole ? 0.5 * sole->width : 0.0;
+    check_point(name + ".x", seg.x, sole ? &hx : nullptr);
+    check_point(name + ".y", seg.y, sole ? &hy : nullptr);
     previous = seg.until;
   }
   if (schedule.back().until != 1.0) {
@@ -62,12 +66,21 @@ void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole) {
   }
 }
 
-void validate(const GaitParameters& gait, const Sole& sole) {
+// validate(gait, *sole), or validate(gait) when `sole` is null.
+void check_gait(const GaitParameters& gait, const Sole* sole) {
   check_range("step_period", gait.step_period, GaitParameters::kPeriod, "s");
   check_range("step_length", gait.step_length, GaitParameters::kLength, "m");
-  validate_zmp_schedule(gait.zmp_schedule, sole);
+  check_schedule(gait.zmp_schedule, sole);
   check_breakpoints(gait);
 }
+
+}  // namespace
+
+void validate_zmp_schedule(const ZmpSchedule& schedule, const Sole& sole) { check_schedule(schedule, &sole); }
+
+void validate(const GaitParameters& gait, const Sole& sole) { check_gait(gait, &sole); }
+
+void validate(const GaitParameters& gait) { check_gait(gait, nullptr); }
 
 int zmp_segment_at(const ZmpSchedule& schedule, double t, double step_period) {
   const int last = static_cast<int>(schedule.size()) - 1;

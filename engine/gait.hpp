@@ -34,6 +34,11 @@ struct GaitParameters {
 ///   "step_length" outside kLength (m), or the schedule's as validate_zmp_schedule() names them,
 ///   and "zmp_schedule[i].until" when a breakpoint until_i T leaves a segment no time of its own.
 void validate(const GaitParameters& gait, const Sole& sole);
+/// What validate(gait, sole) checks that does not depend on the body: the ranges, the segment
+/// count, the phases and the breakpoints, and every point finite. Whether the points are inside
+/// the sole is left to validate(gait, sole) (solve_gait() calls it with the body's sole).
+/// @throws ParameterError as validate(gait, sole) does, but never for a finite point outside a sole.
+void validate(const GaitParameters& gait);
 /// Checks a ZMP schedule alone: 1 to kMaxSegments segments, phases strictly increasing to
 /// exactly 1, every point inside the sole (|x| <= length / 2, |y| <= width / 2, m).
 /// @throws ParameterError naming "zmp_schedule" (segment count) or the bad

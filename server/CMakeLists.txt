@@ -16,8 +16,10 @@ target_link_libraries(bopbop_http PUBLIC nlohmann_json::nlohmann_json Boost::hea
 target_compile_definitions(bopbop_http PUBLIC BOOST_ASIO_SEPARATE_COMPILATION BOOST_BEAST_SEPARATE_COMPILATION
   BOOST_ASIO_NO_DEPRECATED)
 
-# The paper's studies: sweeps on several threads, and Figures 4 to 7.
-add_library(bopbop_study STATIC study/sweep_runner.cpp study/figures.cpp study/figure_files.cpp)
+# The paper's studies: grids of gaits and sweeps on several threads, the search for the cheapest
+# gait, their JSON and CSV forms, and Figures 4 to 7.
+add_library(bopbop_study STATIC study/gait_grid.cpp study/sweep_runner.cpp study/gait_optimizer.cpp study/study_io.cpp
+  study/figures.cpp study/figure_files.cpp)
 target_include_directories(bopbop_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_study PUBLIC bopbop_engine Threads::Threads PRIVATE bopbop_warnings)
 
@@ -27,15 +29,16 @@ add_library(bopbop_api STATIC
   api/router.cpp api/request_fields.cpp api/error_answers.cpp api/workers.cpp api/openapi.cpp
   api/gait_resource.cpp api/sim_resource.cpp api/solve_resource.cpp api/sweeps_resource.cpp
   api/presets_resource.cpp api/figures_resource.cpp api/stats_resource.cpp api/model_resource.cpp
-  api/frame_json.cpp api/live_simulation.cpp api/preset_store.cpp api/sweep_jobs.cpp)
+  api/optimizations_resource.cpp api/frame_json.cpp api/live_simulation.cpp api/preset_store.cpp api/job_table.cpp
+  api/sweep_jobs.cpp api/optimization_jobs.cpp)
 target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study PRIVATE bopbop_warnings)
 target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}")
 
 # The command line: `bopbop` and its subcommands.
 add_library(bopbop_cli STATIC
-  cli/arguments.cpp cli/subcommands.cpp cli/solve_command.cpp cli/sweep_command.cpp cli/walk_command.cpp
-  cli/figures_command.cpp cli/serve_command.cpp)
+  cli/arguments.cpp cli/subcommands.cpp cli/solve_command.cpp cli/sweep_command.cpp cli/optimize_command.cpp
+  cli/walk_command.cpp cli/figures_command.cpp cli/serve_command.cpp)
 target_include_directories(bopbop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_cli PUBLIC bopbop_api PRIVATE bopbop_warnings)
 # The source tree's folders, the flags' defaults, only where the flags are declared: the other

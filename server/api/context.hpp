@@ -3,6 +3,7 @@
 // handler answers.
 #include "api_limits.hpp"
 #include "live_simulation.hpp"
+#include "optimization_jobs.hpp"
 #include "preset_store.hpp"
 #include "sweep_jobs.hpp"
 #include "workers.hpp"
@@ -29,6 +30,7 @@ struct ApiContext {
   LiveSimulation& live;
   http::Broadcast& broadcast;  // the /ws stream: gait, sweep and error announcements
   SweepJobs& sweeps;
+  OptimizationJobs& optimizations;
   PresetStore& presets;
   const ApiLimits& limits;
   Workers& workers;                          // solves and disk writes, off the I/O threads

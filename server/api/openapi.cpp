@@ -90,28 +90,100 @@ json gait_schemas() {
           {"SolvedGait", solved},  {"LiveGait", live},       {"Solution", solution}};
 }
 
+const char* const kParameterNames =
+    "a gait parameter: step_period (s), step_length (m), zmp_schedule[I].x or zmp_schedule[I].y (m, segment I)";
+
 json sweep_schemas() {
-  json request = strict({{"parameter", {{"type", "string"}, {"enum", {"step_period", "step_length"}}}},
-                         {"from", number("first value, s or m, inside the parameter's range")},
-                         {"to", number("last value (inclusive)")},
-                         {"step", number("spacing, > 0; at most 200 points")},
-                         {"gait", ref("GaitParameters")}},
-                        {"parameter", "from", "to", "step"});
-  json result = object({{"gait", ref("GaitParameters")}, {"summary", ref("Summary")}, {"error", ref("ErrorDetail")}});
+  json axis = strict({{"parameter", {{"type", "string"}, {"description", kParameterNames}}},
+                      {"from", number("first value, s or m, inside the parameter's range")},
+                      {"to", number("last value (inclusive)")},
+                      {"step", number("spacing, > 0")}},
+                     {"parameter", "from", "to", "step"});
+  json request =
+      strict({{"parameter", {{"type", "string"}, {"description", "a one-axis sweep: " + std::string(kParameterNames)}}},
+              {"from", number("first value, s or m, inside the parameter's range")},
+              {"to", number("last value (inclusive)")},
+              {"step", number("spacing, > 0; at most 200 points")},
+              {"grid", array_of(ref("GridAxis"))},
+              {"gait", ref("GaitParameters")}});
+  request["description"] =
+      "Either parameter, from, to and step (one axis) or grid (the product of its axes, the last varying fastest); "
+      "at most 200 points in all.";
+  json result = object({{"coordinates", {{"type", "object"}, {"description", "the point's value on each axis"}}},
+                        {"gait", ref("GaitParameters")},
+                        {"summary", ref("Summary")},
+                        {"error", ref("ErrorDetail")}});
+  json axis_values = object({{"parameter", {{"type", "string"}}}, {"values", array_of(json{{"type", "number"}})}});
   json sweep = object({{"id", {{"type", "string"}}},
                        {"state", {{"type", "string"}, {"enum", {"running", "done", "cancelled"}}}},
-                       {"parameter", {{"type", "string"}}},
+                       {"parameter", {{"type", "string"}, {"description", "the swept parameter of a one-axis sweep"}}},
+                       {"parameters", array_of(json{{"type", "string"}})},
                        {"done", {{"type", "integer"}}},
                        {"total", {{"type", "integer"}}},
                        {"elapsed", number("s")},
+                       {"axes", array_of(axis_values)},
                        {"results", array_of(result)}});
-  return {{"SweepRequest", request},
+  return {{"GridAxis", axis},
+          {"SweepRequest", request},
           {"SweepStarted", object({{"id", {{"type", "string"}}},
                                    {"state", {{"type", "string"}}},
                                    {"total", {{"type", "integer"}}},
                                    {"href", {{"type", "string"}}}})},
           {"Sweep", sweep},
           {"SweepList", object({{"sweeps", array_of(ref("Sweep"))}})}};
+}
+
+json optimization_schemas() {
+  json bound = strict({{"parameter", {{"type", "string"}, {"description", kParameterNames}}},
+                       {"min", number("s or m; default: the parameter's lowest accepted value")},
+                       {"max", number("s or m; default: its highest")}},
+                      {"parameter"});
+  json vary_item = {{"oneOf", {{{"type", "string"}, {"description", kParameterNames}}, ref("SearchBound")}}};
+  json criteria = json::array();
+  for (const char* name : study::kCriterionNames) criteria.push_back(name);
+  json request = strict(
+      {{"vary", array_of(vary_item)},
+       {"criterion", {{"type", "string"}, {"enum", criteria}, {"default", "energy_per_metre"}}},
+       {"speed", ranged(study::kSpeed, "m/s: L / T held fixed (step_length is then not searched)")},
+       {"gait", ref("GaitParameters")},
+       {"max_evaluations",
+        {{"type", "integer"}, {"minimum", 1}, {"maximum", ApiLimits{}.optimization_evaluations}, {"default", 1000}}},
+       {"tolerance", ranged(study::OptimizeOptions::kTolerance, "final poll step, a fraction of each range")}},
+      {"vary"});
+  request["description"] = "gait is the start, partial over the live gait.";
+  json point =
+      object({{"gait", ref("GaitParameters")}, {"value", number("the criterion")}, {"summary", ref("Summary")}});
+  json result = object({{"criterion", {{"type", "string"}}},
+                        {"unit", {{"type", "string"}}},
+                        {"speed", {{"type", "number"}, {"nullable", true}}},
+                        {"vary", array_of(ref("SearchBound"))},
+                        {"optimum", point},
+                        {"start", point},
+                        {"reference", point},
+                        {"improvement", number("1 - optimum / reference")},
+                        {"evaluations", {{"type", "integer"}}},
+                        {"infeasible", {{"type", "integer"}}},
+                        {"step", number("the final poll step, a fraction of each range")},
+                        {"stop", {{"type", "string"}, {"enum", {"converged", "max_evaluations", "cancelled"}}}},
+                        {"path", array_of(object({{"evaluations", {{"type", "integer"}}},
+                                                  {"step", number("fraction of each range")},
+                                                  {"value", number("the criterion")},
+                                                  {"point", {{"type", "object"}}}}))}});
+  json job = object({{"id", {{"type", "string"}}},
+                     {"state", {{"type", "string"}, {"enum", {"running", "done", "cancelled", "failed"}}}},
+                     {"criterion", {{"type", "string"}}},
+                     {"evaluations", {{"type", "integer"}}},
+                     {"max_evaluations", {{"type", "integer"}}},
+                     {"best", {{"type", "number"}, {"nullable", true}}},
+                     {"elapsed", number("s")},
+                     {"result", result},
+                     {"error", ref("ErrorDetail")}});
+  return {{"SearchBound", bound},
+          {"OptimizationRequest", request},
+          {"OptimizationStarted",
+           object({{"id", {{"type", "string"}}}, {"state", {{"type", "string"}}}, {"href", {{"type", "string"}}}})},
+          {"Optimization", job},
+          {"OptimizationList", object({{"optimizations", array_of(ref("Optimization"))}})}};
 }
 
 // figures.json of `bopbop figures` (docs/results.md, "The data for the web analysis view").
@@ -199,7 +271,7 @@ const std::map<int, const char*> kErrorMeaning = {
     {415, "body not sent as application/json"},
     {422, "well-formed but infeasible: no periodic gait (the reason is given); nothing changed"},
     {401, "the server has an access token and the request did not carry it (Authorization: Bearer)"},
-    {429, "over a limit (solves waiting, sweeps running, presets kept); Retry-After when it is temporary"},
+    {429, "over a limit (solves waiting, sweeps or searches running, presets kept); Retry-After when it is temporary"},
 };
 
 json path_parameters(const std::string& path) {
@@ -244,6 +316,7 @@ json openapi_document(const std::vector<Route>& routes) {
                            {"426", {{"description", "not a WebSocket upgrade"}}}}}};
   json schemas = gait_schemas();
   schemas.update(sweep_schemas());
+  schemas.update(optimization_schemas());
   schemas.update(other_schemas());
   return {{"openapi", "3.0.3"},
           {"info",

@@ -5,6 +5,8 @@
 // which method and path reach which.
 #include "context.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 namespace bopbop::api {
 
 /// health and stats (stats_resource.cpp)
@@ -33,6 +35,17 @@ void post_sweep(ApiContext& context, Call& call);
 void list_sweeps(ApiContext& context, Call& call);
 void get_sweep(ApiContext& context, Call& call);
 void delete_sweep(ApiContext& context, Call& call);
+
+/// Gait parameters of a request's "gait" field (absent: {}), partial over the latest live gait
+/// accepted (the pending one if any, else the walked one), checked against the body's sole.
+/// @throws ApiError 400 for a "gait" that is not an object; ParameterError as gait_from_json() and validate().
+GaitParameters gait_over_latest(const ApiContext& context, const nlohmann::json& body);
+
+/// searches for the cheapest gait (optimizations_resource.cpp)
+void post_optimization(ApiContext& context, Call& call);
+void list_optimizations(ApiContext& context, Call& call);
+void get_optimization(ApiContext& context, Call& call);
+void delete_optimization(ApiContext& context, Call& call);
 
 /// saved gait parameters (presets_resource.cpp)
 void list_presets(ApiContext& context, Call& call);

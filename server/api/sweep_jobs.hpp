@@ -1,17 +1,18 @@
 #pragma once
-// Sweep jobs of the REST API: POST /api/sweeps starts one on its own thread (run_sweep, warm
-// starts along the grid), GET follows its progress and then gives its results. Bounded on
-// purpose: a few jobs at once (429 beyond), a few hundred points each, the last few kept.
+// Sweep jobs of the REST API: POST /api/sweeps starts one on its own thread (run_sweep over a grid
+// of one axis or more), GET follows its progress and then gives its results. Bounded on purpose: a
+// few jobs at once (429 beyond), a few hundred points each, the last few kept (job_table.hpp).
 #include "api_limits.hpp"
-#include "study/sweep_runner.hpp"
+#include "job_table.hpp"
+
+#include "study/gait_grid.hpp"
+
+#include "engine/offline_stage.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
-#include <chrono>
 #include <functional>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 
@@ -21,13 +22,11 @@ class SweepJobs {
  public:
   /// `announce` gets each progress message ({"type":"sweep", ...}) for the WebSocket clients.
   SweepJobs(const Robot& robot, const ApiLimits& limits, std::function<void(std::string)> announce);
-  ~SweepJobs();  // cancels what runs and waits for it
-  SweepJobs(const SweepJobs&) = delete;
-  SweepJobs& operator=(const SweepJobs&) = delete;
 
-  /// Starts solving `grid` on a thread of its own; returns the job's id.
+  /// Starts solving the points of `grid` (study::grid_gaits(): checked already) on a thread of its
+  /// own; returns the job's id.
   /// @throws ApiError 429 too_many_sweeps when limits.sweeps_running jobs already run.
-  std::string start(const std::string& parameter, const std::vector<GaitParameters>& grid);
+  std::string start(const study::GaitGrid& grid);
 
   /// Progress, and the results once finished; nullopt for an unknown id.
   std::optional<nlohmann::json> describe(const std::string& id) const;
@@ -40,18 +39,13 @@ class SweepJobs {
 
  private:
   struct Job;
-  void run(const std::shared_ptr<Job>& job);
+  static const Job& record_of(const JobTable::Job& job);  // the table's job is one of ours
+  void run(Job& job);
   void progress(Job& job, int done, int total);
-  void forget_old_jobs();                              // mutex_ held
-  int count_running() const;                           // mutex_ held
-  nlohmann::json progress_json(const Job& job) const;  // mutex_ held
 
   const Robot& robot_;
-  ApiLimits limits_;
   std::function<void(std::string)> announce_;
-  mutable std::mutex mutex_;
-  std::map<long, std::shared_ptr<Job>> jobs_;  // by id, oldest first
-  long next_id_ = 1;
+  JobTable table_;
 };
 
 }  // namespace bopbop::api

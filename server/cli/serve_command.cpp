@@ -83,6 +83,7 @@ struct Server {
         robot(std::move(robot_in)),
         live(robot, initial_gait(robot), broadcast),
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
+        optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
         web(options.web),
         connections(options.max_connections),
@@ -94,6 +95,7 @@ struct Server {
                 live,
                 broadcast,
                 sweeps,
+                optimizations,
                 presets,
                 api_limits,
                 workers,
@@ -117,6 +119,7 @@ struct Server {
   ~Server() {
     live.stop();
     sweeps.stop_all();
+    optimizations.stop_all();
     solvers.join();
   }
 
@@ -133,6 +136,7 @@ struct Server {
   Broadcast broadcast;
   LiveSimulation live;
   SweepJobs sweeps;
+  OptimizationJobs optimizations;
   PresetStore presets;
   StaticFiles web;
   ConnectionLimit connections;
@@ -156,6 +160,7 @@ void stop_on_signal(Server& server, net::signal_set& signals, net::steady_timer&
     listener->stop();
     server.live.stop();
     server.sweeps.stop_all();
+    server.optimizations.stop_all();
     server.broadcast.close_all();
     grace.expires_after(kStopGrace);
     grace.async_wait([&server](const beast::error_code&) { server.ioc.stop(); });

@@ -28,8 +28,8 @@ const std::string kPeriodHelp = ranged("step period, seconds", GaitParameters::k
 const std::string kLengthHelp = ranged("step length, metres", GaitParameters::kLength);
 
 const std::vector<SubcommandEntry>& subcommands() {
-  static const std::vector<SubcommandEntry> list = {solve_subcommand(), sweep_subcommand(), walk_subcommand(),
-                                                    figures_subcommand(), serve_subcommand()};
+  static const std::vector<SubcommandEntry> list = {solve_subcommand(), sweep_subcommand(),   optimize_subcommand(),
+                                                    walk_subcommand(),  figures_subcommand(), serve_subcommand()};
   return list;
 }
 

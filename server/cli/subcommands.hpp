@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands of bopbop, each a flag table and a function (one file each: solve_command.cpp,
-// sweep_command.cpp, walk_command.cpp, figures_command.cpp, serve_command.cpp), and what they share.
+// sweep_command.cpp, optimize_command.cpp, walk_command.cpp, figures_command.cpp, serve_command.cpp), and what they share.
 #include "arguments.hpp"
 
 #include "engine/offline_stage.hpp"
@@ -29,6 +29,7 @@ struct SubcommandEntry {
 const std::vector<SubcommandEntry>& subcommands();
 SubcommandEntry solve_subcommand();
 SubcommandEntry sweep_subcommand();
+SubcommandEntry optimize_subcommand();
 SubcommandEntry walk_subcommand();
 SubcommandEntry figures_subcommand();
 SubcommandEntry serve_subcommand();

@@ -1,91 +1,80 @@
-// `bopbop sweep`: a grid of gaits over one parameter, solved on every core.
+// `bopbop sweep`: a grid of gaits, the product of one range or more (step period, step length, the
+// ZMP schedule's points), solved on every core.
 #include "subcommands.hpp"
 
-#include "engine/solution_io.hpp"
+#include "study/study_io.hpp"
 #include "study/sweep_runner.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <array>
-#include <optional>
-#include <sstream>
 
 namespace bopbop::cli {
 
 namespace {
 
-constexpr std::size_t kMaxSweepPoints = 2000;
+constexpr std::size_t kMaxAxisPoints = 2000;       // values along one axis
+constexpr std::size_t kMaxGridPoints = 1'000'000;  // gaits of the whole grid: about an hour on two cores
 
-// "A:B:STEP" into three numbers, or nothing when the text is a single value.
-std::optional<std::array<double, 3>> parse_range(const Arguments& args, const std::string& flag) {
-  const std::string t = args.text(flag);
-  if (t.find(':') == std::string::npos) return std::nullopt;
-  std::array<double, 3> r{};
-  std::istringstream in(t);
-  char c1 = 0, c2 = 0;
-  if (!(in >> r[0] >> c1 >> r[1] >> c2 >> r[2]) || c1 != ':' || c2 != ':' || !in.eof())
-    throw UsageError("--" + flag + " must be FROM:TO:STEP, got '" + t + "'");
-  return r;
-}
+bool is_range(const Arguments& args, const std::string& flag) { return args.text(flag).find(':') != std::string::npos; }
 
-void write_json(const std::vector<study::SweepResult>& results, std::ostream& out) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const study::SweepResult& res : results) {
-    nlohmann::json item = {{"gait", gait_to_json(res.gait)}};
-    if (res.solution)
-      item["summary"] = summary_to_json(res.solution->summary);
-    else
-      item["error"] = {{"code", res.error_code}, {"message", res.error_message}};
-    list.push_back(item);
+// The axes in a fixed order: step_period, step_length, then the ZMP points' x, then their y, as listed.
+std::vector<study::GridAxis> axes_from_flags(const Arguments& args) {
+  std::vector<study::GridAxis> axes;
+  if (is_range(args, "period"))
+    axes.push_back(study::axis_from_text("step_period", args.text("period"), kMaxAxisPoints));
+  if (is_range(args, "length"))
+    axes.push_back(study::axis_from_text("step_length", args.text("length"), kMaxAxisPoints));
+  for (const char coordinate : {'x', 'y'}) {
+    const std::string flag = std::string("zmp-") + coordinate;
+    if (!args.has(flag)) continue;
+    for (study::GridAxis& axis : study::zmp_axes_from_text("--" + flag, coordinate, args.text(flag), kMaxAxisPoints))
+      axes.push_back(std::move(axis));
   }
-  out << nlohmann::json{{"results", list}}.dump() << "\n";
+  return axes;
 }
 
-void write_csv(const std::vector<study::SweepResult>& results, std::ostream& out) {
-  out << "step_period,step_length,converged";
-  for (const char* f : kSummaryFields) out << "," << f;
-  out << ",error\n";
-  for (const study::SweepResult& res : results) {
-    out << res.gait.step_period << "," << res.gait.step_length << "," << (res.solution ? "true" : "false");
-    if (res.solution) {
-      out << ",";
-      write_summary_csv_row(res.solution->summary, out);
-      out << ",\n";
-    } else {
-      // the summary's columns empty, then the error: as many fields as the header
-      out << std::string(kSummaryFields.size() + 1, ',') << "\"" << res.error_message << "\"\n";
-    }
-  }
-}
-
-int run_sweep(const Arguments& args) {
-  const auto period = parse_range(args, "period"), length = parse_range(args, "length");
-  if (period.has_value() == length.has_value())
-    throw UsageError("give exactly one of --period A:B:STEP or --length A:B:STEP as the swept range");
-  const std::string format = args.text("format");
-  if (format != "json" && format != "csv") throw UsageError("--format must be json or csv, got '" + format + "'");
-  const Robot robot = load_robot_flag(args);
-  const GaitParameters base = gait_from_flags(args, period.has_value(), length.has_value());
-  const std::string parameter = period ? "step_period" : "step_length";
-  const auto& r = period ? *period : *length;
-  std::vector<double> values;
+// The grid of the flags, its points checked against its base (segments it has, no axis twice, the size).
+study::GaitGrid grid_from_flags(const Arguments& args) {
+  study::GaitGrid grid;
   try {
-    values = study::range_values(parameter, r[0], r[1], r[2], kMaxSweepPoints);
+    grid.axes = axes_from_flags(args);
   } catch (const ParameterError& e) {
     throw UsageError(e.what());
   }
+  if (grid.axes.empty())
+    throw UsageError(
+        "give at least one swept range: --period A:B:STEP, --length A:B:STEP, --zmp-x or --zmp-y "
+        "SEGMENT=A:B:STEP");
+  std::size_t points = 1;
+  for (const study::GridAxis& axis : grid.axes) points *= axis.values.size();
+  if (points > kMaxGridPoints)
+    throw UsageError("the grid has " + std::to_string(points) + " gaits, at most " + std::to_string(kMaxGridPoints) +
+                     " are allowed");
+  grid.base = gait_from_flags(args, is_range(args, "period"), is_range(args, "length"));
+  return grid;
+}
+
+int run_sweep(const Arguments& args) {
+  const std::string format = args.text("format");
+  if (format != "json" && format != "csv") throw UsageError("--format must be json or csv, got '" + format + "'");
+  const study::GaitGrid grid = grid_from_flags(args);
+  std::vector<GaitParameters> gaits;
+  try {
+    gaits = study::grid_gaits(grid);
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  }
+  const Robot robot = load_robot_flag(args);
   study::SweepOptions options;
   options.rate = args.number("rate", SolveOptions::kRate, "Hz");
   options.threads = args.integer("jobs", 0, 256);
   ProgressBar bar;
   options.progress = [&bar](int done, int total) { bar(done, total); };
   Output output(args);
-  const std::vector<study::SweepResult> results =
-      study::run_sweep(robot, study::sweep_grid(base, parameter, values), options);
+  const std::vector<study::SweepResult> results = study::run_sweep(robot, gaits, options);
   if (format == "json")
-    write_json(results, output.stream());
+    output.stream() << study::sweep_json(grid.axes, results).dump() << "\n";
   else
-    write_csv(results, output.stream());
+    study::write_sweep_csv(grid.axes, results, output.stream());
   return kExitOk;
 }
 
@@ -93,9 +82,11 @@ int run_sweep(const Arguments& args) {
 
 SubcommandEntry sweep_subcommand() {
   return {{"sweep",
-           "Solve a grid of gaits on all cores: one of step period or step length over a range.",
+           "Solve a grid of gaits on all cores: the product of ranges of step period, step length, ZMP points.",
            {{"period", "S or A:B:STEP", "step period, seconds, or a range of them", "0.75"},
             {"length", "M or A:B:STEP", "step length, metres, or a range of them", "0.204"},
+            {"zmp-x", "I=A:B:STEP[,...]", "x of ZMP segment I (from 0), metres, over a range; one per segment", ""},
+            {"zmp-y", "I=A:B:STEP[,...]", "y of ZMP segment I (from 0), metres, over a range; one per segment", ""},
             kZmpFlag,
             kRateFlag,
             {"format", "json|csv", "output format", "json"},
