@@ -20,6 +20,10 @@ endif()
 option(BOPBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BOPBOP_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BOPBOP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; docs/testing.md)" OFF)
+option(BOPBOP_PYTHON "Build the Python package bopbop (python/: pybind11, Debian's python3)" ON)
+# Debian's python3, the one its python3-numpy, python3-distributed and pybind11-dev are for (another
+# python3, pyenv's say, may come first on PATH).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the package bopbop is built for")
 include(CTest)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -47,8 +51,18 @@ if(BOPBOP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+if(BOPBOP_PYTHON)
+  # The extension module links the engine and the study room into a shared object. Without
+  # semantic interposition -fPIC code inlines and calls as -fPIE code does (no slower engine).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(server)
+if(BOPBOP_PYTHON)
+  add_subdirectory(python)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -106,11 +106,8 @@ void trunk_inclination(const std::vector<Vec3>& axes, Summary& s) {
 
 }  // namespace
 
-// The human gait cycle the leg motion is shaped from (OpenSim subject01, right leg; see its SOURCE.txt).
-constexpr const char* kHumanGaitFile = "human_gait/derived_right_leg_cycle_101pts.csv";
-
 Robot load_robot(const std::string& models_dir) {
-  return Robot{load_model(models_dir + "/bopbop.urdf"), load_human_gait(models_dir + "/" + kHumanGaitFile)};
+  return Robot{load_model(models_dir + "/" + kBodyFile), load_human_gait(models_dir + "/" + kHumanGaitFile)};
 }
 
 void summarize(const Samples& samples, const GaitParameters& gait, Summary& s) {

@@ -11,7 +11,12 @@ struct Robot {
   Model model;
   HumanGait human;
 };
-/// From models_dir/bopbop.urdf and models_dir/human_gait/derived_right_leg_cycle_101pts.csv.
+/// The body's file in a models folder.
+constexpr const char* kBodyFile = "bopbop.urdf";
+/// The human gait cycle the leg motion is shaped from, in a models folder (OpenSim subject01, right
+/// leg; see its SOURCE.txt).
+constexpr const char* kHumanGaitFile = "human_gait/derived_right_leg_cycle_101pts.csv";
+/// From models_dir/kBodyFile and models_dir/kHumanGaitFile.
 /// @throws ModelError for either file, as load_model() and load_human_gait() say.
 Robot load_robot(const std::string& models_dir);
 

@@ -64,6 +64,11 @@ int run_sweep(const Arguments& args) {
     throw UsageError(e.what());
   }
   const Robot robot = load_robot_flag(args);
+  try {
+    validate(grid.base, robot.model.sole);  // a bad value that is not swept refuses the whole grid
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  }
   study::SweepOptions options;
   options.rate = args.number("rate", SolveOptions::kRate, "Hz");
   options.threads = args.integer("jobs", 0, 256);
