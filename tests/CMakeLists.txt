@@ -25,6 +25,9 @@ add_subdirectory(cli)
 add_subdirectory(web)
 add_subdirectory(fuzz)
 add_subdirectory(load)
+if(BOPBOP_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The dependency rule of docs/architecture.md: no file includes across it.
 add_test(NAME layout_includes COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-includes)

@@ -139,9 +139,18 @@ not checked (a sweep reports those outside the ranges as refused, as bopbop swee
           "Checks the gait against the ranges and the sole of `model` (None: the reference robot), as a solve does; "
           "ParameterError naming the field.")
       .def_static(
-          "from_dict", [](const py::dict& d) { return changed_gait(GaitParameters{}, d); },
-          "From the JSON form (absent fields: the reference's).")
-      .def("__eq__", same_gait)
+          "from_dict",
+          [](const py::object& d) {
+            const GaitParameters g = gait_from_json(to_json(d));
+            validate(g);
+            return g;
+          },
+          "From the JSON form of the REST API (absent fields: the reference's; unknown ones refused).")
+      .def("__eq__",
+           [](const GaitParameters& g, const py::object& other) -> py::object {
+             if (!py::isinstance<GaitParameters>(other)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+             return py::bool_(same_gait(g, other.cast<const GaitParameters&>()));
+           })
       .def("__repr__", gait_repr)
       .def(py::pickle(&gait_state, &gait_from_state));
 }

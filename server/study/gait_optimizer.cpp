@@ -206,6 +206,7 @@ OptimizeResult optimize_gait(const Robot& robot, const GaitParameters& start, co
   result.start_value = incumbent.value;
   result.evaluations = 1;
   double step = kInitialStep;
+  result.step = step;
   std::set<LatticeKey> solved = {key_of(incumbent.x)};
   result.path.push_back(step_of(incumbent, result.evaluations, step));
   for (;;) {
@@ -227,6 +228,7 @@ OptimizeResult optimize_gait(const Robot& robot, const GaitParameters& start, co
     for (const auto& p : poll) solved.insert(key_of(p));
     result.evaluations += static_cast<int>(poll.size());
     std::optional<Incumbent> best = poll_best(robot, space, options, incumbent, poll, result.infeasible);
+    result.step = step;
     if (best) {
       incumbent = std::move(*best);
       result.path.push_back(step_of(incumbent, result.evaluations, step));
@@ -235,7 +237,6 @@ OptimizeResult optimize_gait(const Robot& robot, const GaitParameters& start, co
     }
     if (options.progress) options.progress(result.evaluations, incumbent.value);
   }
-  result.step = step;
   result.optimum = std::move(incumbent.solution);
   result.value = incumbent.value;
   try {

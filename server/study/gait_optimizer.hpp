@@ -95,7 +95,7 @@ struct OptimizeResult {
   std::vector<SearchStep> path;  // the start, then every move
   int evaluations = 0;           // solves, the start's included
   int infeasible = 0;            // of them, gaits the solver refused
-  double step = 0.0;             // the final poll step
+  double step = 0.0;             // the last poll step: no point that far along an axis is better
   std::string stop;              // "converged" (step below the tolerance), "max_evaluations" or "cancelled"
 };
 
