@@ -2,6 +2,8 @@
 # and compile the release binary; the runtime stage on bookworm-slim holds only the binary, web/
 # with those packages, models/ and the libraries the binary links. See docs/deploy.md.
 #   docker build -t bopbop . && docker run -p 8080:8080 -v bopbop-data:/data bopbop
+# The target `worker` is a Dask worker with the Python package bopbop instead (docs/distributed.md):
+#   docker build --target worker -t bopbop-worker . && docker run --network host bopbop-worker tcp://HOST:8786
 # (apt-get clean in every stage: the base made by debootstrap, unlike Docker Hub's, keeps apt's
 # caches.)
 
@@ -31,9 +33,36 @@ COPY . .
 # ccache's cache outlives the build, so a rebuild recompiles only the files that changed.
 RUN --mount=type=cache,target=/root/.cache/ccache \
     cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF \
-      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+      -DBOPBOP_PYTHON=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
  && cmake --build build --target bopbop \
  && strip build/server/bopbop
+
+# The Python package bopbop for Debian's python3: the extension module and the pure-Python parts in
+# build-python/python/bopbop, with their copy of the reference robot.
+FROM build AS python-build
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends pybind11-dev python3-dev \
+ && apt-get clean && rm -rf /var/lib/apt/lists/*
+RUN --mount=type=cache,target=/root/.cache/ccache \
+    cmake -S . -B build-python -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF \
+      -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+ && cmake --build build-python --target _bopbop \
+ && strip build-python/python/bopbop/_bopbop.*.so
+
+# A Dask worker that solves BopBop's gaits (docs/distributed.md): Debian's python3-distributed and
+# numpy, the package in Debian's python3 path, and `dask worker` as the command; the arguments are
+# the scheduler's address and dask worker's flags.
+FROM debian:bookworm-slim AS worker
+RUN apt-get update \
+ && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends python3-distributed python3-numpy \
+      liburdfdom-model3.0 \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* \
+ && groupadd --gid 10001 bopbop \
+ && useradd --uid 10001 --gid bopbop --home-dir /tmp --no-create-home --shell /usr/sbin/nologin bopbop
+COPY --from=python-build /opt/bopbop/build-python/python/bopbop /usr/local/lib/python3.11/dist-packages/bopbop
+USER 10001:10001
+WORKDIR /tmp
+ENTRYPOINT ["dask", "worker"]
 
 FROM debian:bookworm-slim
 # liburdfdom-model3.0 brings the binary's other two libraries, console-bridge and tinyxml.

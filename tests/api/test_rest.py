@@ -176,7 +176,9 @@ class Rest(ServerTestCase):
         self.assertEqual(status, 200)
         self.assertTrue(doc["openapi"].startswith("3."))
         expected = {"/api/health": ["get"], "/api/model": ["get"], "/api/gait": ["get", "put"], "/api/solve": ["post"],
-                    "/api/sweeps": ["get", "post"], "/api/sweeps/{id}": ["get", "delete"], "/api/sim": ["get", "put"],
+                    "/api/sweeps": ["get", "post"], "/api/sweeps/{id}": ["get", "delete"],
+                    "/api/optimizations": ["get", "post"], "/api/optimizations/{id}": ["get", "delete"],
+                    "/api/sim": ["get", "put"],
                     "/api/sim/reset": ["post"], "/api/sim/push": ["post"], "/api/stats": ["get"],
                     "/api/presets": ["get"], "/api/presets/{name}": ["get", "put", "delete"],
                     "/api/openapi.json": ["get"]}

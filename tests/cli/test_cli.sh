@@ -56,12 +56,63 @@ assert [p["gait"]["step_period"] for p in r] == [0.6, 0.7, 0.8], r
 assert all("summary" in p for p in r)
 ' "$tmp/out"
 
+echo '[{"until": 1.0, "x": 0.07, "y": 0.0}]' >"$tmp/toes.json"  # the ZMP at the toes: no periodic gait
+
+# A grid of several ranges: C order (the last range fastest), a column per ZMP axis, coordinates in JSON.
+check "grid csv" run 0 sweep --period 0.6:0.7:0.1 --length 0.15:0.2:0.05 --zmp-x 1=-0.01:0.01:0.02 --format csv --rate 50
+check "grid rows" test "$(wc -l <"$tmp/out")" -eq 9
+check "grid header" out_has '^step_period,step_length,zmp_schedule\[1\].x,converged,'
+check "grid order" bash -c "sed -n 2p '$tmp/out' | grep -q '^0.6,0.15,-0.01,true' && sed -n 3p '$tmp/out' | grep -q '^0.6,0.15,0.01,true' \
+  && sed -n 9p '$tmp/out' | grep -q '^0.7,0.2,0.01,true'"
+check "grid json" run 0 sweep --length 0.2 --zmp-y 0=0:0.01:0.01,2=-0.01:0:0.01 --rate 50
+check "grid json coordinates" python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert [a["parameter"] for a in d["axes"]] == ["zmp_schedule[0].y", "zmp_schedule[2].y"], d["axes"]
+r = d["results"]
+assert len(r) == 4 and r[1]["coordinates"] == {"zmp_schedule[0].y": 0.0, "zmp_schedule[2].y": 0.0}, r[1]
+assert r[2]["gait"]["zmp_schedule"][0]["y"] == 0.01 and r[2]["gait"]["zmp_schedule"][2]["y"] == -0.01
+assert all("summary" in p for p in r)
+' "$tmp/out"
+check "grid point out of range" run 0 sweep --length 0.30:0.36:0.06 --format csv --rate 50
+check "grid point refused in its row" bash -c "sed -n 3p '$tmp/out' | grep -q '^0.75,0.36,false,.*step_length must be between'"
+check "grid segment missing" run 2 sweep --zmp-x 3=0:0.01:0.01
+check "grid segment message" err_has 'zmp_schedule\[3\].x names segment 3'
+check "grid bad zmp range" run 2 sweep --zmp-y 1=0:0.01
+check "grid bad base" run 2 sweep --period 2 --length 0.1:0.2:0.05
+check "grid bad base message" err_has 'step_period must be between 0.5 and 1.2 s, got 2'
+
+# Optimize: the cheapest period, JSON and summary; a start with no periodic gait exits 3.
+check "optimize json" run 0 optimize --vary step_period --max-evaluations 40
+check "optimize json fields" python3 -c '
+import json, sys
+o = json.load(open(sys.argv[1]))
+assert o["criterion"] == "energy_per_metre" and o["unit"] == "J/m", o
+assert o["vary"] == [{"parameter": "step_period", "min": 0.5, "max": 1.2}], o["vary"]
+assert o["optimum"]["value"] < o["reference"]["value"] and o["improvement"] > 0
+assert o["optimum"]["value"] == o["optimum"]["summary"]["energy_per_metre"]
+assert o["path"][0]["point"] == {"step_period": 0.75} and o["evaluations"] <= 40
+assert o["stop"] in ("converged", "max_evaluations")
+' "$tmp/out"
+check "optimize summary" run 0 optimize --vary 'step_period=0.6:0.9' --criterion mean_power --speed 0.25 --format summary
+check "optimize summary text" out_has 'optimum .* W  step_period'
+check "optimize bad parameter" run 2 optimize --vary cadence
+check "optimize bad parameter message" err_has "unknown gait parameter 'cadence'"
+check "optimize bad bounds" run 2 optimize --vary 'step_period=0.3:0.9'
+check "optimize bad bounds message" err_has 'step_period must be between 0.5 and 1.2 s, got 0.3'
+check "optimize bad criterion" run 2 optimize --criterion cost
+check "optimize speed and length" run 2 optimize --vary step_length --speed 0.3
+check "optimize bad speed" run 2 optimize --speed 3
+check "optimize infeasible start" run 3 optimize --vary 'zmp_schedule[0].y' --zmp "$tmp/toes.json"
+
 # --help names every flag with its unit and default.
 check "help" run 0 --help
 check "help lists commands" out_has 'sweep'
 check "solve --help" run 0 solve --help
 check "solve help flags" bash -c "grep -q -- '--period S' '$tmp/out' && grep -q 'default: 0.75' '$tmp/out' && grep -q -- '--rate HZ' '$tmp/out'"
 check "sweep --help" run 0 sweep --help
+check "optimize --help" run 0 optimize --help
+check "optimize help flags" bash -c "grep -q -- '--vary P' '$tmp/out' && grep -q 'energy_per_metre|mean_power|peak_power' '$tmp/out'"
 
 # Bad arguments: exit 2 with one line naming the field and the range.
 check "period out of range" run 2 solve --period 5
@@ -88,7 +139,6 @@ check "schedule not json" run 2 solve --zmp "$tmp/notjson.json"
 check "missing models" run 2 solve --models "$tmp/nowhere"
 
 # Infeasible: the ZMP at the toes for the whole step tips the trunk past its limits: exit 3.
-echo '[{"until": 1.0, "x": 0.07, "y": 0.0}]' >"$tmp/toes.json"
 check "infeasible" run 3 solve --zmp "$tmp/toes.json"
 check "infeasible one line" one_line
 check "infeasible reason" err_has 'trunk leaves its joint limits'

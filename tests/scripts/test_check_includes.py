@@ -1,5 +1,6 @@
 """scripts/check-includes on small trees of its own: it passes a tree that keeps the rule
-cli -> api -> (http, study) -> engine and fails, naming the file and line, on each way of breaking it."""
+cli -> api -> (http, study) -> engine, python -> study -> engine and fails, naming the file and
+line, on each way of breaking it."""
 import os
 import subprocess
 import sys
@@ -32,6 +33,8 @@ GOOD = {
     "server/api/router.hpp": '#include "http/message.hpp"\n#include "study/sweep.hpp"\n#include "engine/model.hpp"\n',
     "server/cli/commands.hpp": '#include "api/router.hpp"\n',
     "server/cli/main.cpp": '#include "commands.hpp"\n',
+    "python/src/bindings.hpp": '#include "engine/gait.hpp"\n#include "study/sweep.hpp"\n',
+    "python/src/module.cpp": '#include "bindings.hpp"\n',
 }
 
 
@@ -47,6 +50,9 @@ class CheckIncludes(unittest.TestCase):
             ("server/study/figures.hpp", '#include "http/message.hpp"\n', "study may not include http"),
             ("server/api/x.cpp", '#include "cli/commands.hpp"\n', "api may not include cli"),
             ("server/api/y.cpp", '#include "nowhere.hpp"\n', "no such file"),
+            ("python/src/serve.cpp", '#include "api/router.hpp"\n', "python may not include api"),
+            ("python/src/site.cpp", '#include "http/message.hpp"\n', "python may not include http"),
+            ("server/study/x.cpp", '#include "python/src/bindings.hpp"\n', "study may not include python"),
         ]:
             with self.subTest(path=path):
                 status, out = run(tree(dict(GOOD, **{path: text})))
