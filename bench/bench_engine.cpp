@@ -5,6 +5,7 @@
 #include "engine/newton_euler.hpp"
 #include "engine/offline_stage.hpp"
 #include "reference_robot.hpp"
+#include "study/gait_optimizer.hpp"
 #include "study/sweep_runner.hpp"
 
 #include <benchmark/benchmark.h>
@@ -98,6 +99,35 @@ void BM_Sweep100Gaits(benchmark::State& state) {
   state.SetLabel(std::to_string(grid.size()) + " step lengths");
 }
 BENCHMARK(BM_Sweep100Gaits)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A 2-D grid, 10 periods x 10 lengths: warm starts jump back at every row of lengths.
+void BM_SweepGrid10x10(benchmark::State& state) {
+  const study::GaitGrid grid{GaitParameters{},
+                             {{"step_period", study::range_values("step_period", 0.6, 0.96, 0.04, 10)},
+                              {"step_length", study::range_values("step_length", 0.12, 0.30, 0.02, 10)}}};
+  const std::vector<GaitParameters> gaits = study::grid_gaits(grid);
+  study::SweepOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(study::run_sweep(robot(), gaits, options));
+  state.SetLabel(std::to_string(gaits.size()) + " gaits");
+}
+BENCHMARK(BM_SweepGrid10x10)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The searches of docs/results.md: the cheapest period at L = 0.204 m, and the cheapest x of the
+// three ZMP segments at the reference step (energy per metre, 250 Hz samples).
+void BM_OptimizeGait(benchmark::State& state) {
+  study::OptimizeOptions options;
+  const bool zmp = state.range(0) == 3;
+  for (const char* p : zmp ? std::vector<const char*>{"zmp_schedule[0].x", "zmp_schedule[1].x", "zmp_schedule[2].x"}
+                           : std::vector<const char*>{"step_period"})
+    options.vary.push_back(study::full_bound(p, robot().model.sole));
+  options.threads = static_cast<int>(state.range(1));
+  int evaluations = 0;
+  for (auto _ : state) evaluations = study::optimize_gait(robot(), GaitParameters{}, options).evaluations;
+  state.SetLabel((zmp ? std::string("3 ZMP points, ") : std::string("step period, ")) + std::to_string(evaluations) +
+                 " solves");
+}
+BENCHMARK(BM_OptimizeGait)->Args({1, 1})->Args({1, 2})->Args({3, 1})->Args({3, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -35,6 +35,20 @@ curl -fsS "$U/api/sweeps/$id" -H 'Accept: text/csv'
 curl -fsS "$U/api/sweeps"; echo
 curl -fsS -X DELETE "$U/api/sweeps/$id"; echo
 
+say "a sweep over a grid: the product of ranges, each result with its coordinates"
+id=$(curl -fsS -X POST "$U/api/sweeps" -H "$J" -d '{"grid": [{"parameter": "step_period", "from": 0.6, "to": 0.8, "step": 0.1},
+  {"parameter": "zmp_schedule[1].x", "from": -0.01, "to": 0.01, "step": 0.01}]}' | field '["id"]')
+until [[ $(curl -fsS "$U/api/sweeps/$id" | field '["state"]') != running ]]; do sleep 0.2; done
+curl -fsS "$U/api/sweeps/$id" -H 'Accept: text/csv'
+
+say "the cheapest gait: a search as a job, its progress, then its result"
+id=$(curl -fsS -X POST "$U/api/optimizations" -H "$J" -d '{"vary": ["step_period"], "criterion": "energy_per_metre"}' | field '["id"]')
+echo "optimization $id"
+until [[ $(curl -fsS "$U/api/optimizations/$id" | field '["state"]') != running ]]; do sleep 0.2; done
+echo "cheapest period: $(curl -fsS "$U/api/optimizations/$id" | field '["result"]["optimum"]["gait"]["step_period"]') s"
+curl -fsS "$U/api/optimizations" -o /dev/null -w 'the searches: %{http_code}\n'
+curl -fsS -X DELETE "$U/api/optimizations/$id"; echo
+
 say "the live simulation: status, pause, resume at half speed, reset, a push"
 curl -fsS "$U/api/sim"; echo
 curl -fsS -X PUT "$U/api/sim" -H "$J" -d '{"paused": true}'; echo

@@ -82,6 +82,12 @@ the package's human gait data). ModelError names what is wrong with a file.)")
                             py::arg("width") = p.robot->model.sole.width);
           },
           "{'length', 'width'} (m)")
+      .def(py::pickle(  // by path; the reference robot as the other process's own reference (its package's copy)
+          [](const PyModel& p) { return py::make_tuple(p.robot == reference_model().robot ? "" : p.path); },
+          [](const py::tuple& state) {
+            const auto path = state[0].cast<std::string>();
+            return path.empty() ? reference_model() : load(path);
+          }))
       .def("__repr__", [](const PyModel& p) { return "Model('" + p.path + "')"; });
 }
 

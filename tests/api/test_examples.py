@@ -44,6 +44,7 @@ class Examples(unittest.TestCase):
                                 capture_output=True, text=True, timeout=120)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         for expected in (" -> 400", " -> 415", " -> 422", " -> 405", "step_period,step_length,converged",
+                         "step_period,step_length,zmp_schedule[1].x,converged", "cheapest period: 0.7",
                          "figures: 4 figures", "again with its ETag -> 304"):
             self.assertIn(expected, result.stdout)
 

@@ -152,6 +152,8 @@ def test_other_bad_arguments_name_their_field():
 def test_gaits_and_points_pickle_exactly():
     gait = bopbop.Gait(step_period=0.1 + 0.7, zmp_schedule=[{"until": 1.0 / 3.0, "x": 0.01}, {"until": 1, "x": 0}])
     assert pickle.loads(pickle.dumps(gait)) == gait
+    model = pickle.loads(pickle.dumps(bopbop.Model(MODELS)))
+    assert model.path == MODELS and pickle.loads(pickle.dumps(bopbop.Model())).path == bopbop.Model().path
     point = bopbop.sweep([gait])[0]
     again = pickle.loads(pickle.dumps(point))
     assert again.gait == gait and again.summary == point.summary and again.error is None
