@@ -127,7 +127,13 @@ void BM_OptimizeGait(benchmark::State& state) {
   state.SetLabel((zmp ? std::string("3 ZMP points, ") : std::string("step period, ")) + std::to_string(evaluations) +
                  " solves");
 }
-BENCHMARK(BM_OptimizeGait)->Args({1, 1})->Args({1, 2})->Args({3, 1})->Args({3, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OptimizeGait)
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({3, 1})
+    ->Args({3, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -88,7 +88,8 @@ class PyWalk {
     director_->post(std::move(command));
   }
 
-  // Solved warm from the latest gait accepted, then walked from the next step boundary.
+  // Solved warm from the latest gait accepted, then walked from the next step boundary (from the
+  // start, for a robot lying fallen).
   py::object change_gait(const GaitParameters& gait) {
     const SimStatus status = director_->status();
     const std::shared_ptr<const Solution> latest = status.next ? status.next : status.gait;
@@ -100,9 +101,9 @@ class PyWalk {
       py::gil_scoped_release release;
       solved = std::make_shared<const Solution>(solve_gait(model_.robot->model, model_.robot->human, gait, solve));
     }
-    Command command;
-    command.kind = Command::set_gait;
-    command.gait = solved;
+    Command command;  // one change at the next step boundary (PUT /api/gait plans intermediate gaits instead)
+    command.kind = status.walk == WalkState::fallen ? Command::restart : Command::set_gait;
+    command.plan = {solved};
     post(command);
     return py::cast(PyResult{solved, model_});
   }
@@ -177,7 +178,9 @@ next step boundary).)")
           "Pushes the trunk's mass centre with `force` (N, world frame; |force| <= 1000) for `duration` (0 to 5 s).")
       .def(
           "change_gait", &PyWalk::change_gait, py::arg("gait"),
-          "Solves `gait` (warm from the latest accepted) and walks it from the next step boundary; returns its Result.")
+          "Solves `gait` (warm from the latest accepted) and walks it from the next step boundary, in one change (not\n"
+          "through intermediate gaits as PUT /api/gait plans them), or from the start if the robot lies fallen;\n"
+          "returns its Result.")
       .def(
           "reset",
           [](PyWalk& w) {

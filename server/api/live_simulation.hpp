@@ -9,8 +9,11 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -18,13 +21,21 @@ namespace bopbop::api {
 
 class LiveSimulation {
  public:
-  /// The Director for `gait` (solved) on `robot` (which must outlive it), not yet running.
+  /// How long a fallen walk waits with no client before it resets itself, by default.
+  static constexpr std::chrono::seconds kAutoReset{10};
+
+  /// The Director for `gait` (solved) on `robot` (which must outlive it), not yet running; a fallen
+  /// walk nobody watches for `auto_reset` resets itself.
   /// @throws ParameterError for rates out of range or a gait it cannot walk (Director's).
   LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
-                 DirectorRates rates = {});
+                 std::chrono::seconds auto_reset = kAutoReset, DirectorRates rates = {});
   ~LiveSimulation();
   LiveSimulation(const LiveSimulation&) = delete;
   LiveSimulation& operator=(const LiveSimulation&) = delete;
+
+  /// Also hands every frame to `listener`, on the loop's thread, after /ws has it (the Foxglove
+  /// stream); set before start().
+  void set_frame_listener(std::function<void(const Frame&)> listener) { frame_listener_ = std::move(listener); }
 
   void start();  ///< starts the loop's thread
   void stop();   ///< stops and joins the loop; idempotent
@@ -35,29 +46,47 @@ class LiveSimulation {
   ProducerStats stats() const { return director_.stats(); }
   const DirectorRates& rates() const { return director_.rates(); }
 
+  /// A copy of the walk, taken by the loop between two ticks (a planned gait change tries itself
+  /// ahead on it). @throws std::runtime_error when the loop does not answer within a second.
+  Snapshot snapshot();
+
   /// The body of GET /api/gait, serialised once per change of the walked or pending gait:
   /// that endpoint is the one scripts poll.
   std::shared_ptr<const std::string> gait_body() const;
 
+  /// Seconds until a fallen walk that no client watches resets itself (auto_reset after the last
+  /// client left or the fall, whichever is later); none while it walks or someone watches.
+  std::optional<double> auto_reset_in() const;
+
  private:
   void on_frame(const Frame& frame);
   void announce_if_taken(const Frame& frame);
+  void announce_fall();
+  void reset_when_unwatched(const Frame& frame);
 
   http::Broadcast& broadcast_;
+  std::function<void(const Frame&)> frame_listener_;
   Director director_;
   FrameWriter writer_;
   std::atomic<bool> stop_{false};
   std::thread loop_;
 
-  long last_step_ = 0;                      // loop thread only
-  std::shared_ptr<const Solution> walked_;  // loop thread only: the gait last announced as walked
+  long last_step_ = 0;                        // loop thread only
+  std::shared_ptr<const Solution> walked_;    // loop thread only: the gait last announced as walked
+  WalkState last_walk_ = WalkState::walking;  // loop thread only
+  const std::chrono::seconds auto_reset_;
+  // Since when a fallen walk has had no client (steady clock's count; 0: not counting).
+  std::atomic<std::chrono::steady_clock::rep> unwatched_since_{0};
 
   mutable std::mutex cache_mutex_;
   mutable std::shared_ptr<const Solution> cached_gait_, cached_next_;
+  mutable int cached_steps_ = 0;
   mutable std::shared_ptr<const std::string> cached_body_;
 };
 
 /// The JSON of a gait with its summary: {"gait": ..., "summary": ..., "support_foot": ...}.
 nlohmann::json solved_gait_json(const Solution& solution);
+/// The JSON of a fall (docs/api.md, GET /api/sim): cause, foot, edge, direction, beyond (m), time (s), message.
+nlohmann::json fall_json(const Fall& fall);
 
 }  // namespace bopbop::api

@@ -12,16 +12,20 @@ namespace {
 
 using nlohmann::json;
 
-json sim_json(const SimStatus& s) {
+json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
   return {{"state", s.paused ? "paused" : "running"},
           {"paused", s.paused},
           {"speed", s.speed},
           {"time", s.time},
           {"step", s.step},
           {"support_foot", side_name(s.support)},
+          {"walk", walk_state_name(s.walk)},
           {"tipping", s.tipping},
           {"tipping_reason", s.tipping_reason},
-          {"gait_pending", s.next != nullptr}};
+          {"fall", s.fall ? fall_json(*s.fall) : json(nullptr)},
+          {"auto_reset_in", auto_reset_in ? json(*auto_reset_in) : json(nullptr)},
+          {"gait_pending", s.next != nullptr},
+          {"pending_steps", s.plan_steps}};
 }
 
 // 202: the command is in the Director's mailbox and applies at its next display tick.
@@ -32,11 +36,10 @@ ApiResponse accepted(const json& command) {
 }  // namespace
 
 void get_sim(ApiContext& context, Call& call) {
-  call.respond(http::json_response(200, sim_json(context.live.status())));
+  call.respond(http::json_response(200, sim_json(context.live.status(), context.live.auto_reset_in())));
 }
 
-void put_sim(ApiContext& context, Call& call) {
-  const json body = http::json_body(call.request, true);
+std::vector<Command> sim_commands(const json& body) {
   only_fields(body, {"paused", "speed"});
   if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4) or both");
   if (body.contains("paused") && !body.at("paused").is_boolean())
@@ -53,7 +56,12 @@ void put_sim(ApiContext& context, Call& call) {
     pause.kind = body.at("paused").get<bool>() ? Command::pause : Command::resume;
     commands.push_back(pause);
   }
-  for (const Command& command : commands) context.live.post(command);
+  return commands;
+}
+
+void put_sim(ApiContext& context, Call& call) {
+  const json body = http::json_body(call.request, true);
+  for (const Command& command : sim_commands(body)) context.live.post(command);
   call.respond(accepted(body));
 }
 

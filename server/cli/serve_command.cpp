@@ -3,6 +3,7 @@
 // runs the I/O threads until SIGINT or SIGTERM.
 #include "subcommands.hpp"
 
+#include "api/foxglove_server.hpp"
 #include "api/frame_json.hpp"
 #include "api/model_resource.hpp"
 #include "api/resources.hpp"
@@ -16,6 +17,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -45,7 +47,9 @@ struct ServeOptions {
   int max_connections = 0;
   int threads = 1;  // I/O threads
   std::chrono::seconds idle{30};
+  std::chrono::seconds auto_reset = LiveSimulation::kAutoReset;  // a fallen walk nobody watches starts again
   AccessPolicy access;
+  std::string urdf;  // the robot's URDF text, for Foxglove's /robot_description
 };
 
 std::string data_folder(const Arguments& args) {
@@ -81,7 +85,8 @@ struct Server {
       : transport_limits(transport_limits_of(options)),
         access(options.access),
         robot(std::move(robot_in)),
-        live(robot, initial_gait(robot), broadcast),
+        broadcast(streams),
+        live(robot, initial_gait(robot), broadcast, options.auto_reset),
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
@@ -101,26 +106,35 @@ struct Server {
                 workers,
                 figures,
                 connections,
+                foxglove_counters,
                 [this] { return site.requests(); },
                 random_session_id(),
                 model_to_json(robot.model).dump(),
                 ""},
         router(context),
+        foxglove(context, access, streams, foxglove_counters, options.urdf),
         site(access, web,
-             [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); }, {"/ws"}),
+             [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); },
+             {"/ws", "/foxglove"}),
         shared{site,
-               {{"/ws", broadcast,
-                 std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id))}},
+               {{"/ws", {}, broadcast}, {"/foxglove", FoxgloveServer::subprotocols(), foxglove}},
                transport_limits,
-               access},
-        ioc(options.threads) {}
+               access,
+               streams},
+        ioc(options.threads) {
+    broadcast.set_hello(
+        std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id)));
+    live.set_frame_listener([this](const Frame& frame) { foxglove.on_frame(frame); });
+  }
 
-  // Whatever still produces messages or answers stops before the io_context it posts to goes.
+  // Whatever still produces messages or answers stops before the loops it posts to go; the
+  // streams' loop goes before the services its sessions leave.
   ~Server() {
     live.stop();
     sweeps.stop_all();
     optimizations.stop_all();
     solvers.join();
+    streams.stop();
   }
 
   static TransportLimits transport_limits_of(const ServeOptions& options) {
@@ -133,7 +147,9 @@ struct Server {
   const ApiLimits api_limits;
   const AccessPolicy access;
   Robot robot;
+  StreamLoop streams;  // the WebSocket sessions' thread
   Broadcast broadcast;
+  StreamCounters foxglove_counters;
   LiveSimulation live;
   SweepJobs sweeps;
   OptimizationJobs optimizations;
@@ -145,6 +161,7 @@ struct Server {
   CachedBody figures;
   ApiContext context;
   Router router;
+  FoxgloveServer foxglove;
   Site site;
   SessionShared shared;
   net::io_context ioc;
@@ -162,6 +179,7 @@ void stop_on_signal(Server& server, net::signal_set& signals, net::steady_timer&
     server.sweeps.stop_all();
     server.optimizations.stop_all();
     server.broadcast.close_all();
+    server.foxglove.close_all();
     grace.expires_after(kStopGrace);
     grace.async_wait([&server](const beast::error_code&) { server.ioc.stop(); });
   });
@@ -192,6 +210,7 @@ void serve_until_stopped(Server& server, const ServeOptions& options, const Argu
   net::signal_set signals(server.ioc, SIGINT, SIGTERM);
   net::steady_timer grace(server.ioc);
   stop_on_signal(server, signals, grace, listener);
+  server.streams.start();
   listener->run();
   server.live.start();
   std::cout << "BopBop is serving " << url_of(listener->local_endpoint()) << " (open it in a browser; Ctrl-C stops)"
@@ -217,6 +236,7 @@ ServeOptions options_of(const Arguments& args) {
   options.threads = args.has("threads") ? args.integer("threads", 1, 64)
                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.idle = std::chrono::seconds(args.integer("idle-timeout", 1, 3600));
+  options.auto_reset = std::chrono::seconds(args.integer("auto-reset", 1, 86400));
   options.access.token = args.has("token") ? args.text("token") : env_token();
   if (!options.access.token.empty() && !token_well_formed(options.access.token))
     throw UsageError("--token (or BOPBOP_TOKEN) must be 8 to 256 visible ASCII characters without spaces");
@@ -227,6 +247,10 @@ ServeOptions options_of(const Arguments& args) {
   }
   options.web = args.text("web");
   options.data = data_folder(args);
+  const std::string urdf_path = args.text("models") + "/bopbop.urdf";
+  std::ifstream urdf(urdf_path);
+  if (!urdf) throw UsageError("--models: cannot read " + urdf_path);
+  options.urdf.assign(std::istreambuf_iterator<char>(urdf), std::istreambuf_iterator<char>());
   return options;
 }
 
@@ -249,7 +273,8 @@ int run_serve(const Arguments& args) {
 
 SubcommandEntry serve_subcommand() {
   return {{"serve",
-           "Serve the web front end, the REST API (/api) and the WebSocket stream (/ws) on one port.",
+           "Serve the web front end, the REST API (/api) and the WebSocket streams (/ws, and /foxglove for "
+           "Foxglove) on one port.",
            {{"host", "ADDRESS", "IP address to bind; 0.0.0.0 for every interface (the container)", "127.0.0.1"},
             {"port", "PORT", "TCP port (0 to 65535; 0 picks a free one, printed at start)", "8080"},
             {"web", "DIR", "folder of the front end (index.html, ...)", BOPBOP_DEFAULT_WEB},
@@ -258,6 +283,8 @@ SubcommandEntry serve_subcommand() {
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
             {"threads", "N", "threads serving connections (1 to 64)", "one per core"},
+            {"auto-reset", "S (seconds)",
+             "a fallen walk that no client watches for this long starts again by itself (1 to 86400)", "10"},
             {"idle-timeout", "S (seconds)",
              "an HTTP client silent, or slow to send a request or read an answer, for this long is closed; a "
              "WebSocket client answering no ping too (1 to 3600)",
@@ -268,7 +295,7 @@ SubcommandEntry serve_subcommand() {
              "read when this is not given",
              ""},
             {"allow-origins", "LIST",
-             "comma-separated origins (https://host:port) besides the page's own that may open the WebSocket and "
+             "comma-separated origins (https://host:port) besides the page's own that may open the WebSockets and "
              "get CORS headers",
              ""}}},
           run_serve};

@@ -73,8 +73,8 @@ class Studies(ServerTestCase):
                          {"step_period": 0.6, "step_length": 0.2, "zmp_schedule[1].x": 0.01})
         status, headers, data = self.server.request("GET", started["href"], headers={"Accept": "text/csv"})
         self.assertEqual(status, 200)
-        self.assertEqual(without_solve_time(data.decode()), without_solve_time(cli("sweep", *GRID_FLAGS,
-                                                                                    "--format", "csv")))
+        expected = cli("sweep", *GRID_FLAGS, "--format", "csv")
+        self.assertEqual(without_solve_time(data.decode()), without_solve_time(expected))
 
     def test_the_one_axis_form_keeps_its_answers(self):
         status, started = self.server.json("POST", "/api/sweeps", {"parameter": "zmp_schedule[2].x", "from": 0.02,

@@ -119,8 +119,8 @@ def test_the_cluster_sweep_equals_the_local_sweep_with_a_worker_killed(cluster):
 
 
 def test_with_no_scheduler_a_local_cluster_sweeps():
-    gaits = bopbop.Grid({"step_length": bopbop.span(0.15, 0.25, 0.01)}).gaits() + [bopbop.Gait(step_period=0.5,
-                        step_length=0.34, zmp_schedule=[{"until": 1, "x": 0.076, "y": -0.0275}])]
+    infeasible = bopbop.Gait(step_period=0.5, step_length=0.34, zmp_schedule=[{"until": 1, "x": 0.076, "y": -0.0275}])
+    gaits = bopbop.Grid({"step_length": bopbop.span(0.15, 0.25, 0.01)}).gaits() + [infeasible]
     got = bopbop.distributed.sweep(gaits, batch=4)
     assert_same_points(got, bopbop.sweep(gaits))
     assert got[len(gaits) - 1].error["code"] == "infeasible"

@@ -19,6 +19,17 @@ from support import SOURCE, cli, cli_json, untimed, without_column
 
 MODELS = os.path.join(SOURCE, "models")
 
+# Tolerances, each with its reason (everything else is compared exactly).
+WALK_CSV_REL = 1e-9  # `bopbop walk --format csv` prints 10 significant digits
+WALK_CSV_ABS = 1e-12  # ... and values near zero lose their relative digits
+SOLVER_NOISE = 1e-9  # the search's own threshold: Newton's residual 1e-9 makes smaller differences noise
+RESET_ATOL = 1e-7  # rad: a walk reset is solved warm from where it was, a fresh one cold (Newton's tolerance)
+FLOAT_REL = 1e-15  # one or two roundings of a double
+REFERENCE_MASS = 30.0  # kg, the reference robot (models/bopbop.urdf) ...
+MASS_ABS = 0.5  # ... within its segments' rounding
+PUSH_AHEAD = 2e-5  # m: a 5 N push for 0.1 s moves the centre of mass forward at least this much
+GIL_TICKS = 20  # the other thread's 1 ms ticks during a ~0.2 s sweep; with the GIL held it gets none
+
 
 def schedule_file(schedule):
     f = tempfile.NamedTemporaryFile("w", suffix=".json", delete=False)
@@ -54,7 +65,7 @@ def test_a_model_folder_and_a_urdf_give_the_reference_robot():
     for model in (bopbop.Model(MODELS), bopbop.Model(os.path.join(MODELS, "bopbop.urdf"))):
         assert model.joints == reference.joints
         assert numpy.array_equal(bopbop.solve(model=model, rate=50).torque, reference.torque)
-    assert bopbop.Model().mass == pytest.approx(30.0, abs=0.5)
+    assert bopbop.Model().mass == pytest.approx(REFERENCE_MASS, abs=MASS_ABS)
 
 
 def test_the_sample_arrays_are_views_of_the_engine_buffer():
@@ -162,7 +173,8 @@ def test_gaits_and_points_pickle_exactly():
 # ---- sweeps and grids -----------------------------------------------------------------------
 
 def test_a_grid_sweep_equals_the_cli_point_by_point():
-    expected = cli_json("sweep", "--period", "0.6:0.8:0.1", "--length", "0.15:0.25:0.05", "--zmp-x", "1=-0.01:0.01:0.02",
+    expected = cli_json("sweep", "--period", "0.6:0.8:0.1", "--length", "0.15:0.25:0.05",
+                        "--zmp-x", "1=-0.01:0.01:0.02",
                         "--rate", "50")
     grid = bopbop.Grid({"step_period": bopbop.span(0.6, 0.8, 0.1), "step_length": bopbop.span(0.15, 0.25, 0.05),
                         "zmp_schedule[1].x": bopbop.span(-0.01, 0.01, 0.02)})
@@ -180,7 +192,7 @@ def test_a_grid_sweep_equals_the_cli_point_by_point():
 def test_grid_order_coordinates_and_tables():
     grid = bopbop.Grid({"step_period": [0.6, 0.7, 0.8], "step_length": [0.2, 0.36]})  # 0.36 m is out of range
     gaits = grid.gaits()
-    assert [(g.step_period, g.step_length) for g in gaits] == [(t, l) for t in (0.6, 0.7, 0.8) for l in (0.2, 0.36)]
+    assert [(g.step_period, g.step_length) for g in gaits] == [(t, s) for t in (0.6, 0.7, 0.8) for s in (0.2, 0.36)]
     assert grid.coordinates(3) == (0.7, 0.36)
     result = bopbop.sweep(grid)
     table = result.column("mean_power")
@@ -226,7 +238,7 @@ def test_the_gil_is_released_during_a_sweep():
         counter.join()
     during = [t for t in ticks if start < t < end]
     # With the GIL held the counter could not run at all while the engine worked.
-    assert len(during) >= 20, "the other Python thread ran %d times in %.3f s" % (len(during), end - start)
+    assert len(during) >= GIL_TICKS, "the other Python thread ran %d times in %.3f s" % (len(during), end - start)
 
 
 # ---- the online stage -----------------------------------------------------------------------
@@ -248,12 +260,13 @@ def test_walk_frames_equal_bopbop_walk():
         assert frames.index[k] == int(row[column["index"]]) and frames.step[k] == int(row[column["step"]])
         assert frames.support_foot[k] == row[column["support"]]
         for i, joint in enumerate(frames.joints):
-            assert frames.q[k, i] == pytest.approx(float(row[column["q:" + joint]]), rel=1e-9, abs=1e-12)
+            assert frames.q[k, i] == pytest.approx(float(row[column["q:" + joint]]), rel=WALK_CSV_REL, abs=WALK_CSV_ABS)
         for i, axis in enumerate("xyz"):
-            assert frames.zmp[k, i] == pytest.approx(float(row[column["zmp_" + axis]]), rel=1e-9, abs=1e-12)
+            assert frames.zmp[k, i] == pytest.approx(float(row[column["zmp_" + axis]]),
+                                                     rel=WALK_CSV_REL, abs=WALK_CSV_ABS)
             link = frames.links.index("pelvis")
             assert frames.link_position[k, link, i] == pytest.approx(float(row[column["pelvis:" + axis]]),
-                                                                     rel=1e-9, abs=1e-12)
+                                                                     rel=WALK_CSV_REL, abs=WALK_CSV_ABS)
 
 
 def test_a_walk_is_pushed_changed_and_reset():
@@ -264,7 +277,7 @@ def test_a_walk_is_pushed_changed_and_reset():
     shoved.push([200.0, 0.0, 0.0], 0.2)
     a, b, c = calm.advance(0.5), pushed.advance(0.5), shoved.advance(0.5)
     ahead = b.com[:, 0] - a.com[:, 0]
-    assert (ahead[:6] > 0).all() and ahead.max() > 2e-5  # pushed forward, then the feedback takes it back
+    assert (ahead[:6] > 0).all() and ahead.max() > PUSH_AHEAD  # pushed forward, then the feedback takes it back
     assert not pushed.status["tipping"]
     assert shoved.status["tipping"] and c.tipping[-1] and "ZMP left" in shoved.status["tipping_reason"]
     longer = bopbop.Gait(step_length=0.22)
@@ -277,7 +290,7 @@ def test_a_walk_is_pushed_changed_and_reset():
     calm.reset()
     again, fresh = calm.advance(0.1), bopbop.Walk(longer).advance(0.1)
     assert numpy.array_equal(again.time, fresh.time) and numpy.array_equal(again.index, fresh.index)
-    assert numpy.allclose(again.q, fresh.q, atol=1e-7)  # back to its start (solved warm there, cold here)
+    assert numpy.allclose(again.q, fresh.q, atol=RESET_ATOL)  # back to its start (solved warm there, cold here)
 
 
 # ---- the cheapest gait ----------------------------------------------------------------------
@@ -288,7 +301,7 @@ def test_optimize_equals_the_cli():
     assert untimed(found.to_dict()) == untimed(expected)
     assert found.optimum.gait.step_period == expected["optimum"]["gait"]["step_period"]
     assert found.value == pytest.approx(found.optimum.summary["mean_positive_power"] * found.optimum.gait.step_period
-                                        / found.optimum.gait.step_length, rel=1e-15)
+                                        / found.optimum.gait.step_length, rel=FLOAT_REL)
 
 
 def test_the_optimum_is_lower_than_its_neighbours():
@@ -301,12 +314,12 @@ def test_the_optimum_is_lower_than_its_neighbours():
             value = found.optimum.gait[bound["parameter"]] + sign * found.step * (bound["max"] - bound["min"])
             if bound["min"] <= value <= bound["max"]:
                 neighbour = bopbop.solve(found.optimum.gait.replace(**{bound["parameter"]: value}))
-                assert neighbour.summary["energy_per_metre"] >= found.value * (1 - 1e-9), (bound, value)
+                assert neighbour.summary["energy_per_metre"] >= found.value * (1 - SOLVER_NOISE), (bound, value)
     assert [p["value"] for p in found.path] == sorted((p["value"] for p in found.path), reverse=True)
 
 
 def test_a_fixed_speed_holds_l_over_t():
     found = bopbop.optimize(["step_period"], speed=0.25, criterion="mean_power")
     for step in found.path:
-        assert step["gait"].step_length == pytest.approx(0.25 * step["gait"].step_period, rel=1e-15)
-    assert math.isclose(found.optimum.gait.step_length / found.optimum.gait.step_period, 0.25, rel_tol=1e-12)
+        assert step["gait"].step_length == pytest.approx(0.25 * step["gait"].step_period, rel=FLOAT_REL)
+    assert math.isclose(found.optimum.gait.step_length / found.optimum.gait.step_period, 0.25, rel_tol=FLOAT_REL)
