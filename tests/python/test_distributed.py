@@ -102,19 +102,26 @@ def test_bad_arguments_are_refused_as_the_cli_refuses_them():
 
 
 def test_the_cluster_sweep_equals_the_local_sweep_with_a_worker_killed(cluster):
-    grid = bopbop.Grid({"step_period": bopbop.span(0.55, 1.15, 0.02), "step_length": bopbop.span(0.10, 0.34, 0.012)})
+    grid = bopbop.Grid({"step_period": bopbop.span(0.55, 1.15, 0.04), "step_length": bopbop.span(0.10, 0.34, 0.02)})
     killed = []
+
+    held = []  # the batches the killed worker was solving or had queued
 
     def kill_a_worker(done, total):
         if not killed:
+            workers = cluster.client.scheduler_info()["workers"]
+            address = next(a for a, w in workers.items() if w["name"] == "worker-0")
+            held.extend(cluster.client.processing([address])[address])
             os.kill(cluster.workers[0].pid, signal.SIGKILL)
             killed.append(done)
 
-    got = bopbop.distributed.sweep(grid, cluster.client, batch=32, progress=kill_a_worker)
+    batch = bopbop.WARM_CHAIN  # 13 batches: the killed worker holds some of them
+    got = bopbop.distributed.sweep(grid, cluster.client, batch=batch, progress=kill_a_worker)
     assert killed and killed[0] < len(grid) // 2  # killed with most of the grid still to solve
+    assert held, "the killed worker held no batch: the test would prove nothing"
     assert cluster.workers[0].wait(10) == -signal.SIGKILL
     assert len(cluster.client.scheduler_info()["workers"]) == WORKERS - 1
-    assert got.shape == grid.shape == (31, 21)
+    assert got.shape == grid.shape == (16, 13)
     assert_same_points(got, bopbop.sweep(grid))
 
 
