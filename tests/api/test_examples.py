@@ -40,8 +40,10 @@ class Examples(unittest.TestCase):
 
     @unittest.skipUnless(shutil.which("curl"), "curl is not installed")
     def test_curl_lines_for_every_endpoint(self):
+        # A guard against a hang, not a speed limit: on a loaded 2-core machine the script's solves,
+        # sweeps, search and figures take two minutes.
         result = subprocess.run(["bash", os.path.join(SOURCE, "examples", "curl.sh"), self.url],
-                                capture_output=True, text=True, timeout=120)
+                                capture_output=True, text=True, timeout=240)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         for expected in (" -> 400", " -> 415", " -> 422", " -> 405", "step_period,step_length,converged",
                          "step_period,step_length,zmp_schedule[1].x,converged", "cheapest period: 0.7",
