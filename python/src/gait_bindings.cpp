@@ -141,7 +141,7 @@ not checked (a sweep reports those outside the ranges as refused, as bopbop swee
       .def_static(
           "from_dict",
           [](const py::object& d) {
-            const GaitParameters g = gait_from_json(to_json(d));
+            GaitParameters g = gait_from_json(to_json(d));
             validate(g);
             return g;
           },

@@ -32,7 +32,8 @@ void raise(PyObject* type, const char* message, const std::string& field, const 
   PyErr_SetObject(type, error.ptr());
 }
 
-void translate(std::exception_ptr thrown) {
+// By value: pybind11's ExceptionTranslator is void (*)(std::exception_ptr).
+void translate(std::exception_ptr thrown) {  // NOLINT(performance-unnecessary-value-param)
   try {
     if (thrown) std::rethrow_exception(thrown);
   } catch (const ParameterError& e) {

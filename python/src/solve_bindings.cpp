@@ -107,7 +107,7 @@ q, qd, qdd, torque, power (n, 8) in the order of `joints`, zmp (n, 2), com and p
       .def_property_readonly("model", [](const PyResult& r) { return r.model; })
       .def_property_readonly(
           "t",
-          [](py::object self) {
+          [](const py::object& self) {
             const Samples& s = self.cast<const PyResult&>().solution->samples;
             return view(s.t.data(), s.t.size(), 0, self);
           },
@@ -118,18 +118,21 @@ q, qd, qdd, torque, power (n, 8) in the order of `joints`, zmp (n, 2), com and p
                                                                                        {"torque", &Samples::torque},
                                                                                        {"power", &Samples::power}};
   for (const auto& [name, member] : joint_columns)
-    result.def_property_readonly(name, [member = member](py::object self) {
+    result.def_property_readonly(name, [member = member](const py::object& self) {
       return rows_view(self.cast<const PyResult&>().solution->samples.*member, self);
     });
   result
       .def_property_readonly(
-          "zmp", [](py::object self) { return rows_view(self.cast<const PyResult&>().solution->samples.zmp, self); },
+          "zmp",
+          [](const py::object& self) { return rows_view(self.cast<const PyResult&>().solution->samples.zmp, self); },
           "m, (x, y)")
       .def_property_readonly(
-          "com", [](py::object self) { return rows_view(self.cast<const PyResult&>().solution->samples.com, self); },
+          "com",
+          [](const py::object& self) { return rows_view(self.cast<const PyResult&>().solution->samples.com, self); },
           "m")
       .def_property_readonly(
-          "pen", [](py::object self) { return rows_view(self.cast<const PyResult&>().solution->samples.pen, self); },
+          "pen",
+          [](const py::object& self) { return rows_view(self.cast<const PyResult&>().solution->samples.pen, self); },
           "m")
       .def(
           "to_dict", [](const PyResult& r) { return to_python(solution_to_json(*r.solution, r.model.robot->model)); },
