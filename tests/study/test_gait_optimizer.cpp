@@ -15,7 +15,7 @@ namespace {
 
 using test_support::robot;
 
-OptimizeOptions vary(std::vector<std::string> parameters, Criterion criterion = Criterion::energy_per_metre) {
+OptimizeOptions vary(const std::vector<std::string>& parameters, Criterion criterion = Criterion::energy_per_metre) {
   OptimizeOptions options;
   options.criterion = criterion;
   for (const std::string& p : parameters) options.vary.push_back(full_bound(p, robot().model.sole));
