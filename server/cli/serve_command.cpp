@@ -88,6 +88,7 @@ struct Server {
         broadcast(streams),
         live(robot, initial_gait(robot), broadcast, options.auto_reset),
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
+        optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
         web(options.web),
         connections(options.max_connections),
@@ -99,6 +100,7 @@ struct Server {
                 live,
                 broadcast,
                 sweeps,
+                optimizations,
                 presets,
                 api_limits,
                 workers,
@@ -130,6 +132,7 @@ struct Server {
   ~Server() {
     live.stop();
     sweeps.stop_all();
+    optimizations.stop_all();
     solvers.join();
     streams.stop();
   }
@@ -149,6 +152,7 @@ struct Server {
   StreamCounters foxglove_counters;
   LiveSimulation live;
   SweepJobs sweeps;
+  OptimizationJobs optimizations;
   PresetStore presets;
   StaticFiles web;
   ConnectionLimit connections;
@@ -173,6 +177,7 @@ void stop_on_signal(Server& server, net::signal_set& signals, net::steady_timer&
     listener->stop();
     server.live.stop();
     server.sweeps.stop_all();
+    server.optimizations.stop_all();
     server.broadcast.close_all();
     server.foxglove.close_all();
     grace.expires_after(kStopGrace);
