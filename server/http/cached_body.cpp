@@ -1,35 +1,10 @@
 #include "cached_body.hpp"
 
-#include <cstdint>
-#include <cstdio>
-#include <sstream>
 #include <utility>
 
 namespace bopbop::http {
 
 namespace {
-
-// A strong validator of the body: its 64-bit FNV-1a hash, quoted (RFC 9110 8.8.3). The same
-// body gives the same tag in every run, so a tag outlives a restart whose data did not change.
-std::string etag_of(const std::string& body) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : body) hash = (hash ^ c) * 1099511628211ull;
-  char text[19];
-  std::snprintf(text, sizeof text, "\"%016llx\"", static_cast<unsigned long long>(hash));
-  return text;
-}
-
-// If-None-Match (RFC 9110 13.1.2): "*", or a comma-separated list of tags compared weakly (W/ ignored).
-bool names(const std::string& if_none_match, const std::string& etag) {
-  std::istringstream in(if_none_match);
-  for (std::string tag; std::getline(in, tag, ',');) {
-    tag.erase(0, tag.find_first_not_of(" \t"));
-    tag.erase(tag.find_last_not_of(" \t") + 1);
-    if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
-    if (tag == "*" || tag == etag) return true;
-  }
-  return false;
-}
 
 // What `make` threw, as an answer: only an ApiError's text is meant for the client.
 ApiResponse error_answer(const std::exception_ptr& error, const RequestLine& request) {
@@ -71,7 +46,7 @@ void CachedBody::make_body() {
   std::exception_ptr error;
   try {
     std::string json = make_();
-    const std::string etag = etag_of(json);
+    const std::string etag = strong_etag(json);
     body = std::make_shared<const Body>(Body{std::move(json), etag});
   } catch (...) {
     error = std::current_exception();
@@ -88,7 +63,7 @@ void CachedBody::make_body() {
 
 ApiResponse CachedBody::response_for(const Body& body, const std::string& if_none_match) {
   ApiResponse response;
-  if (names(if_none_match, body.etag)) {
+  if (if_none_match_names(if_none_match, body.etag)) {
     response.status = 304;
     response.content_type.clear();  // a 304 carries no body
   } else {

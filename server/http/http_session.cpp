@@ -39,6 +39,7 @@ ApiRequest to_api_request(beast_http::request<beast_http::string_body>&& request
   api.content_type = std::string(request[beast_http::field::content_type]);
   api.accept = std::string(request[beast_http::field::accept]);
   api.if_none_match = std::string(request[beast_http::field::if_none_match]);
+  api.accept_encoding = std::string(request[beast_http::field::accept_encoding]);
   api.authorization = std::string(request[beast_http::field::authorization]);
   api.origin = std::string(request[beast_http::field::origin]);
   api.body = std::move(request.body());
@@ -200,7 +201,14 @@ void HttpSession::answer(ApiResponse api) {
   response.set("X-Content-Type-Options", "nosniff");
   response.set("Referrer-Policy", "no-referrer");
   response.set("Content-Security-Policy", content_security_policy(api));
-  for (const auto& [name, value] : api.headers) response.set(name, value);
+  // A handler's header replaces the session's of that name, except Vary, whose reasons add up
+  // (Origin for CORS, Accept-Encoding for a precompressed file).
+  for (const auto& [name, value] : api.headers) {
+    if (name == "Vary")
+      response.insert(name, value);
+    else
+      response.set(name, value);
+  }
   response.keep_alive(keep_alive_);
   const std::size_t length = api.body.size();
   if (method_ != "HEAD") response.body() = std::move(api.body);

@@ -3,7 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cstdint>
+#include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace bopbop::http {
 
@@ -24,6 +27,25 @@ int hex_digit(char c) {
 }
 
 }  // namespace
+
+std::string strong_etag(const std::string& body) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : body) hash = (hash ^ c) * 1099511628211ull;
+  char text[19];
+  std::snprintf(text, sizeof text, "\"%016llx\"", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+bool if_none_match_names(const std::string& if_none_match, const std::string& etag) {
+  std::istringstream in(if_none_match);
+  for (std::string tag; std::getline(in, tag, ',');) {
+    tag.erase(0, tag.find_first_not_of(" \t"));
+    tag.erase(tag.find_last_not_of(" \t") + 1);
+    if (tag.rfind("W/", 0) == 0) tag.erase(0, 2);
+    if (tag == "*" || tag == etag) return true;
+  }
+  return false;
+}
 
 std::string percent_decode(const std::string& text) {
   std::string out;

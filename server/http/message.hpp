@@ -19,14 +19,15 @@ struct RequestLine {
 };
 
 struct ApiRequest {
-  std::string method;         // "GET", "PUT", ...
-  std::string path;           // the target before '?', still percent-encoded
-  std::string query;          // after '?', without it
-  std::string content_type;   // the Content-Type header, as sent
-  std::string accept;         // the Accept header, as sent
-  std::string if_none_match;  // the If-None-Match header, as sent (ETags of a cached body)
-  std::string authorization;  // the Authorization header, as sent
-  std::string origin;         // the Origin header (browsers send it on cross-origin and changing requests)
+  std::string method;           // "GET", "PUT", ...
+  std::string path;             // the target before '?', still percent-encoded
+  std::string query;            // after '?', without it
+  std::string content_type;     // the Content-Type header, as sent
+  std::string accept;           // the Accept header, as sent
+  std::string if_none_match;    // the If-None-Match header, as sent (ETags of a cached body)
+  std::string accept_encoding;  // the Accept-Encoding header, as sent
+  std::string authorization;    // the Authorization header, as sent
+  std::string origin;           // the Origin header (browsers send it on cross-origin and changing requests)
   std::string body;
   unsigned long id = 0;  // the server's number for the request (Site::next_request_id)
   RequestLine line() const { return {id, method, path}; }
@@ -68,6 +69,14 @@ class ApiError : public std::runtime_error {
 /// `text` with its %XX escapes decoded, once.
 /// @throws ApiError 400 bad_path for a malformed escape or a decoded NUL byte.
 std::string percent_decode(const std::string& text);
+
+/// A strong validator of `body`: its 64-bit FNV-1a hash, quoted (RFC 9110 8.8.3). The same body
+/// gives the same tag in every run, so a tag outlives a restart whose data did not change.
+std::string strong_etag(const std::string& body);
+
+/// Whether an If-None-Match header (RFC 9110 13.1.2) names `etag`: "*", or a comma-separated
+/// list of tags compared weakly (W/ ignored).
+bool if_none_match_names(const std::string& if_none_match, const std::string& etag);
 
 /// The body as a JSON object; null when empty and allowed to be. Throws ApiError: 400 for a
 /// missing or malformed body, 415 for one not sent as application/json.

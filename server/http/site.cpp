@@ -26,7 +26,7 @@ void Site::handle(const ApiRequest& request, Responder respond) const {
     response.headers.emplace_back("Upgrade", "websocket");
     return respond(std::move(response));
   }
-  respond(web_.serve(request.method, request.path));
+  respond(web_.serve(request));
 }
 
 }  // namespace bopbop::http

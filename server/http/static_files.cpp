@@ -1,6 +1,9 @@
 #include "static_files.hpp"
 
+#include "access_control.hpp"
+
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -35,7 +38,62 @@ std::string read_file(const fs::path& file) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+std::string trimmed(const std::string& text) {
+  const std::size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+// The q-value of one Accept-Encoding element's parameters ("q=0.5"); 1 without one, 0 when malformed.
+double q_value(const std::string& parameters) {
+  std::istringstream in(parameters);
+  for (std::string parameter; std::getline(in, parameter, ';');) {
+    parameter = lower(trimmed(parameter));
+    if (parameter.rfind("q=", 0) != 0) continue;
+    try {
+      std::size_t used = 0;
+      const double q = std::stod(parameter.substr(2), &used);
+      return used == parameter.size() - 2 && q >= 0 && q <= 1 ? q : 0;
+    } catch (const std::exception&) {
+      return 0;
+    }
+  }
+  return 1;
+}
+
+bool is_alnum(const std::string& text) {
+  return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isalnum(c) != 0; });
+}
+
 }  // namespace
+
+bool accepts_gzip(const std::string& accept_encoding) {
+  double gzip = -1, any = -1;  // -1: not named
+  std::istringstream in(accept_encoding);
+  for (std::string element; std::getline(in, element, ',');) {
+    const std::size_t semicolon = element.find(';');
+    const std::string coding = lower(trimmed(element.substr(0, semicolon)));
+    const double q = semicolon == std::string::npos ? 1 : q_value(element.substr(semicolon + 1));
+    if (coding == "gzip" || coding == "x-gzip") gzip = std::max(gzip, q);
+    if (coding == "*") any = std::max(any, q);
+  }
+  return gzip >= 0 ? gzip > 0 : any > 0;
+}
+
+bool is_hashed_name(const std::string& relative) {
+  const std::vector<std::string> parts = segments(relative);
+  if (parts.size() != 2 || parts[0] != "assets") return false;
+  const std::string& name = parts[1];
+  const std::size_t first = name.find('.'), last = name.rfind('.');
+  if (first == std::string::npos || first == 0 || first == last || last + 1 == name.size()) return false;
+  const std::string hash = name.substr(first + 1, last - first - 1);
+  return hash.size() >= 8 && is_alnum(hash) && is_alnum(name.substr(last + 1));
+}
 
 const char* mime_type(const fs::path& file) {
   static const std::map<std::string, const char*> types = {
@@ -84,18 +142,46 @@ fs::path StaticFiles::resolve(const std::string& decoded) const {
   return real;
 }
 
-ApiResponse StaticFiles::serve(const std::string& method, const std::string& path) const {
-  if (method != "GET" && method != "HEAD") {
-    ApiResponse refused = error_response(ApiError(405, "method_not_allowed", method + " is not allowed on " + path));
+ApiResponse StaticFiles::serve(const ApiRequest& request) const {
+  if (request.method != "GET" && request.method != "HEAD") {
+    ApiResponse refused =
+        error_response(ApiError(405, "method_not_allowed", request.method + " is not allowed on " + request.path));
     refused.headers.emplace_back("Allow", "GET, HEAD");
     return refused;
   }
   try {
-    const fs::path file = resolve(percent_decode(path));
+    const fs::path file = resolve(percent_decode(request.path));
     ApiResponse response;
     response.content_type = mime_type(file);
-    response.body = read_file(file);
-    response.headers.emplace_back("Cache-Control", "no-cache");
+    // The precompressed form lies beside the file (resolve() has checked the file's own path;
+    // the .gz must be a regular file inside the root too).
+    std::error_code ec;
+    const fs::path gz_name = fs::path(file.string() + ".gz");
+    const fs::path gz = fs::canonical(gz_name, ec);
+    const bool has_gz = !ec && fs::is_regular_file(gz, ec) && inside(gz, root_);
+    const bool send_gz = has_gz && accepts_gzip(request.accept_encoding);
+    std::string body = read_file(send_gz ? gz : file);
+    if (send_gz && response.content_type.rfind("text/html", 0) == 0) {
+      // The policy the session sends comes from the page's <meta>, which it cannot read in
+      // compressed bytes: it is taken from the uncompressed page here.
+      ApiResponse page;
+      page.content_type = response.content_type;
+      page.body = read_file(file);
+      response.headers.emplace_back("Content-Security-Policy", content_security_policy(page));
+    }
+    const std::string etag = strong_etag(body);
+    const std::string relative = file.lexically_relative(root_).generic_string();
+    response.headers.emplace_back("ETag", etag);
+    response.headers.emplace_back("Cache-Control",
+                                  is_hashed_name(relative) ? "public, max-age=31536000, immutable" : "no-cache");
+    if (has_gz) response.headers.emplace_back("Vary", "Accept-Encoding");
+    if (if_none_match_names(request.if_none_match, etag)) {
+      response.status = 304;
+      response.content_type.clear();  // a 304 carries no body
+      return response;
+    }
+    if (send_gz) response.headers.emplace_back("Content-Encoding", "gzip");
+    response.body = std::move(body);
     return response;
   } catch (const ApiError& e) {
     return error_response(e);
