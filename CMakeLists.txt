@@ -47,6 +47,29 @@ if(BOPBOP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The front end's page, built (web/tools/build.mjs: one minified module bundled by esbuild from
+# web/ and its npm packages, content-hashed names, a .gz beside each text file) into
+# build/<preset>/web, which `bopbop serve` serves by default (docs/web.md). Needs Node.js and
+# web/node_modules (npm ci in web/, which scripts/setup runs). Off: serve web/ as it is.
+option(BOPBOP_WEB "Build the front end's bundle into the build folder and serve it by default" ON)
+if(BOPBOP_WEB)
+  find_program(BOPBOP_NODE node REQUIRED)
+  set(BOPBOP_WEB_DEFAULT ${PROJECT_BINARY_DIR}/web)
+  # The depfile the script writes names every file the bundle was made of, so a change in any
+  # module (or a module added to the import graph) rebuilds it.
+  add_custom_command(OUTPUT ${BOPBOP_WEB_DEFAULT}/index.html
+    COMMAND ${BOPBOP_NODE} ${PROJECT_SOURCE_DIR}/web/tools/build.mjs ${BOPBOP_WEB_DEFAULT}
+            --depfile ${PROJECT_BINARY_DIR}/web.d
+    DEPENDS ${PROJECT_SOURCE_DIR}/web/tools/build.mjs ${PROJECT_SOURCE_DIR}/web/index.html
+            ${PROJECT_SOURCE_DIR}/web/package-lock.json
+    DEPFILE ${PROJECT_BINARY_DIR}/web.d
+    COMMENT "Building the front end into ${BOPBOP_WEB_DEFAULT}"
+    VERBATIM)
+  add_custom_target(web_bundle ALL DEPENDS ${BOPBOP_WEB_DEFAULT}/index.html)
+else()
+  set(BOPBOP_WEB_DEFAULT ${PROJECT_SOURCE_DIR}/web)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(server)
 if(BUILD_TESTING)

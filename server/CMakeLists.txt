@@ -42,8 +42,10 @@ target_include_directories(bopbop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_cli PUBLIC bopbop_api PRIVATE bopbop_warnings)
 # The source tree's folders, the flags' defaults, only where the flags are declared: the other
 # files' compile lines stay the same in every checkout, so ccache shares them between clones.
+# The front end by default is the built page (BOPBOP_WEB, the top CMakeLists.txt) when it is
+# built, else the source folder web/ as it is.
 set_source_files_properties(cli/subcommands.cpp cli/serve_command.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BOPBOP_DEFAULT_MODELS=\"${PROJECT_SOURCE_DIR}/models\";BOPBOP_DEFAULT_WEB=\"${PROJECT_SOURCE_DIR}/web\"")
+  "BOPBOP_DEFAULT_MODELS=\"${PROJECT_SOURCE_DIR}/models\";BOPBOP_DEFAULT_WEB=\"${BOPBOP_WEB_DEFAULT}\"")
 
 add_executable(bopbop cli/main.cpp)
 target_link_libraries(bopbop PRIVATE bopbop_cli bopbop_warnings)

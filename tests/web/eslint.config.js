@@ -19,13 +19,20 @@ const rules = {
 };
 
 export default [
-  // npm's packages (three and uPlot are served from web/node_modules as they are) and the build.
+  // npm's packages (three and uPlot, bundled or served from web/node_modules as they are) and the build.
   { basePath: root, ignores: ['**/node_modules/', 'build/'] },
   { basePath: root, ...js.configs.recommended },
   {
     basePath: root,
     files: ['web/**/*.js'],
     languageOptions: { ecmaVersion: 'latest', sourceType: 'module', globals: globals.browser },
+    rules,
+  },
+  {
+    // The page's build runs in Node.js, not in the page.
+    basePath: root,
+    files: ['web/tools/**/*.mjs'],
+    languageOptions: { ecmaVersion: 'latest', sourceType: 'module', globals: globals.node },
     rules,
   },
   {
