@@ -15,8 +15,11 @@ export const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '
 export const webDir = path.join(root, 'web');
 export const artifacts = path.join(root, 'build', 'web-artifacts');
 const binary = process.env.BOPBOP ?? path.join(root, 'build', 'release', 'server', 'bopbop');
+// The built page (web/tools/build.mjs), in the build folder beside the executable's server/.
+export const builtWebDir = path.resolve(process.env.BOPBOP_WEB_BUILT ?? path.join(path.dirname(binary), '..', 'web'));
 
-// Starts `bopbop serve` (support/bopbop_server.mjs) with the front end of web/.
+// Starts `bopbop serve` (support/bopbop_server.mjs) with the front end of web/ (the unbundled
+// modules), or of `options.web`.
 export function startServer(options = {}) {
   return startBopbop({ binary, web: webDir, ...options });
 }

@@ -1,15 +1,18 @@
 // Measures the front end in Chromium against the real server (docs/performance.md, "Web front
 // end"): the time from opening the page to the first drawn robot, over fresh profiles (no cache),
-// and the per-frame cost of applying a state frame and of redrawing the plots.
-//   node tests/web/measure.mjs [--loads N] [--seconds S]
+// and the per-frame cost of applying a state frame and of redrawing the plots. --web names the
+// folder served: web/ (the unbundled modules, the default) or the built page, build/release/web.
+//   node tests/web/measure.mjs [--web DIR] [--loads N] [--seconds S]
 import { parseArgs } from 'node:util';
-import { launchBrowser, openPage, robotDrawn, startServer } from './harness.mjs';
+import path from 'node:path';
+import { launchBrowser, openPage, robotDrawn, startServer, webDir } from './harness.mjs';
 
-const { values } = parseArgs({ options: { loads: { type: 'string', default: '7' }, seconds: { type: 'string', default: '10' } } });
+const { values } = parseArgs({ options: { web: { type: 'string', default: webDir }, loads: { type: 'string', default: '7' }, seconds: { type: 'string', default: '10' } } });
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const ms = (x) => `${x.toFixed(2)} ms`;
 
-const server = await startServer();
+const server = await startServer({ web: path.resolve(values.web) });
+console.log(`serving ${path.resolve(values.web)}`);
 try {
   const firstRobot = [], stages = {};
   for (let i = 0; i < Number(values.loads); ++i) {
