@@ -1,6 +1,7 @@
-# BopBop in a container. Two build stages on debian:bookworm fetch the front end's npm packages
-# and compile the release binary; the runtime stage on bookworm-slim holds only the binary, web/
-# with those packages, models/ and the libraries the binary links. See docs/deploy.md.
+# BopBop in a container. Two build stages on debian:bookworm build the front end's page (its npm
+# packages and esbuild from the lockfile, then web/tools/build.mjs) and compile the release
+# binary; the runtime stage on bookworm-slim holds only the binary, the built page (no
+# node_modules), models/ and the libraries the binary links. See docs/deploy.md.
 #   docker build -t bopbop . && docker run -p 8080:8080 -v bopbop-data:/data bopbop
 # (apt-get clean in every stage: the base made by debootstrap, unlike Docker Hub's, keeps apt's
 # caches.)
@@ -13,9 +14,12 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends nodejs npm ca-certificates \
  && update-ca-certificates \
  && apt-get clean && rm -rf /var/lib/apt/lists/*
-WORKDIR /opt/npm
+WORKDIR /opt/npm/web
 COPY web/package.json web/package-lock.json ./
-RUN npm ci --omit=dev --no-audit --no-fund --loglevel=error --cafile /etc/ssl/certs/ca-certificates.crt
+# With the dev dependencies: esbuild builds the page here, and only the page leaves this stage.
+RUN npm ci --no-audit --no-fund --loglevel=error --cafile /etc/ssl/certs/ca-certificates.crt
+COPY web ./
+RUN node tools/build.mjs /opt/npm/built
 
 FROM debian:bookworm AS build
 RUN apt-get update \
@@ -27,10 +31,11 @@ RUN apt-get update \
 # (.dockerignore), so one COPY takes it all.
 WORKDIR /opt/bopbop
 COPY . .
-# Release (-O3) without the tests and benchmarks, whose libraries the image does not need.
+# Release (-O3) without the tests and benchmarks, whose libraries the image does not need, and
+# without the page's build (the npm stage's): the binary's default --web is then /opt/bopbop/web.
 # ccache's cache outlives the build, so a rebuild recompiles only the files that changed.
 RUN --mount=type=cache,target=/root/.cache/ccache \
-    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF \
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DBOPBOP_BENCHMARKS=OFF -DBOPBOP_WEB=OFF \
       -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
  && cmake --build build --target bopbop \
  && strip build/server/bopbop
@@ -44,9 +49,8 @@ RUN apt-get update \
  && useradd --uid 10001 --gid bopbop --home-dir /data --no-create-home --shell /usr/sbin/nologin bopbop \
  && mkdir /data && chown bopbop:bopbop /data
 # Least often changed first, so a rebuild after a code change copies only the binary.
-COPY --from=npm /opt/npm/node_modules /opt/bopbop/web/node_modules
 COPY models /opt/bopbop/models
-COPY web /opt/bopbop/web
+COPY --from=npm /opt/npm/built /opt/bopbop/web
 COPY --from=build /opt/bopbop/build/server/bopbop /usr/local/bin/bopbop
 # Numeric, so a runtime can tell it is not root without reading /etc/passwd (runAsNonRoot).
 USER 10001:10001
