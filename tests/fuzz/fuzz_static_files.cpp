@@ -3,6 +3,8 @@
 // folder whose name starts with the root's. Every file of the site says "inside: ..."; nothing
 // else does, so an answer 200 with any other body is a file served from outside the site.
 // Only 200, 400 and 404 may come back, the refusals as api.md error objects, and nothing thrown.
+// The request takes gzip, so the precompressed forms (`<file>.gz`) are served where they exist,
+// one of them a symbolic link out of the root.
 #include "http/static_files.hpp"
 
 #include "fuzz_check.hpp"
@@ -43,6 +45,9 @@ class WebRoot {
     fs::create_symlink("../outside.txt", web / "link-out.txt");
     fs::create_directory_symlink("..", web / "dir-out");
     fs::create_symlink("app.js", web / "link-in.js");
+    write(web / "app.js.gz", "inside: app, compressed");
+    write(web / "index.html.gz", "inside: index, compressed");
+    fs::create_symlink("../../outside.txt", web / "sub" / "data.json.gz");
   }
   ~WebRoot() {
     std::error_code ec;
@@ -75,7 +80,10 @@ void check_answer(const http::ApiResponse& answer) {
 }  // namespace bopbop::fuzz
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path(reinterpret_cast<const char*>(data), size);
-  bopbop::fuzz::check_answer(bopbop::fuzz::site().serve("GET", path));
+  bopbop::http::ApiRequest request;
+  request.method = "GET";
+  request.path = std::string(reinterpret_cast<const char*>(data), size);
+  request.accept_encoding = "gzip";
+  bopbop::fuzz::check_answer(bopbop::fuzz::site().serve(request));
   return 0;
 }
