@@ -161,12 +161,13 @@ ApiResponse StaticFiles::serve(const ApiRequest& request) const {
     const bool has_gz = !ec && fs::is_regular_file(gz, ec) && inside(gz, root_);
     const bool send_gz = has_gz && accepts_gzip(request.accept_encoding);
     std::string body = read_file(send_gz ? gz : file);
-    if (send_gz && response.content_type.rfind("text/html", 0) == 0) {
+    if (response.content_type.rfind("text/html", 0) == 0) {
       // The policy the session sends comes from the page's <meta>, which it cannot read in
-      // compressed bytes: it is taken from the uncompressed page here.
+      // compressed bytes, nor in a 304 (whose headers replace the cached page's): it is taken
+      // from the uncompressed page here, for every answer of a page.
       ApiResponse page;
       page.content_type = response.content_type;
-      page.body = read_file(file);
+      page.body = send_gz ? read_file(file) : body;
       response.headers.emplace_back("Content-Security-Policy", content_security_policy(page));
     }
     const std::string etag = strong_etag(body);

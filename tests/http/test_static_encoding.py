@@ -111,6 +111,11 @@ class PrecompressedFiles(unittest.TestCase):
         self.assertEqual(zipped["content-security-policy"], plain["content-security-policy"])
         self.assertIn("script-src 'self'", zipped["content-security-policy"])
         self.assertEqual(gzip.decompress(body), PAGE.encode())
+        # A 304's headers replace those the browser keeps with the page: it carries the page's policy.
+        for encoding, headers in (("identity", plain), ("gzip", zipped)):
+            status, answer, _ = self.get("/page.html", encoding, **{"If-None-Match": headers["etag"]})
+            self.assertEqual(status, 304, encoding)
+            self.assertEqual(answer["content-security-policy"], plain["content-security-policy"], encoding)
 
     def test_head_gives_the_compressed_length(self):
         _, _, body = self.get(HASHED, "gzip")
