@@ -76,7 +76,7 @@ class TokenFromTheEnvironment(unittest.TestCase):
             del os.environ["BOPBOP_TOKEN"]
         try:
             self.assertEqual(server.request("PUT", "/api/sim", {"speed": 1.0})[0], 401)
-            self.assertEqual(server.request("PUT", "/api/sim", {"speed": 1.0}, bearer(TOKEN))[0], 202)
+            self.assertEqual(server.request("PUT", "/api/sim", {"speed": 1.0}, bearer(TOKEN))[0], 200)
         finally:
             server.stop()
 
