@@ -138,7 +138,8 @@ class Stream(ServerTestCase):
                     announced.append(message)
         finally:
             ws.close()
-        self.assertEqual([(m["change"], m["name"]) for m in announced], [("saved", "announced"), ("deleted", "announced")])
+        self.assertEqual([(m["change"], m["name"]) for m in announced],
+                         [("saved", "announced"), ("deleted", "announced")])
         self.assertIn("announced", [p["name"] for p in announced[0]["presets"]])  # the list after the change
         self.assertNotIn("announced", [p["name"] for p in announced[1]["presets"]])
 
