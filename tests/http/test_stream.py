@@ -40,7 +40,9 @@ class Stream(ServerTestCase):
         finally:
             ws.close()
         rate = (len(frames) - 1) / (frames[-1][0] - frames[0][0])
-        self.assertGreater(rate, 48)  # 60 Hz within 20 %: the machine may be busy with other tests
+        # 60 Hz, loosely: the machine may be busy with other tests, and ASan slows the server (the
+        # rate itself, within 5 % at every speed, is api_frame_rate's, run unsanitized).
+        self.assertGreater(rate, 40)
         self.assertLess(rate, 72)
         frame = frames[-1][1]
         for key in ("time", "step", "support_foot", "q", "qd", "torque", "links", "zmp", "com", "pen", "power",
@@ -67,7 +69,8 @@ class Stream(ServerTestCase):
             step_at_put = self.server.json("GET", "/api/sim")[1]["step"]
             after = []
             announced = []
-            end = time.monotonic() + 4 * max(old_period, new_period) + 0.5
+            # Long enough for the steps of the plan and two of the new gait after the step walking now.
+            end = time.monotonic() + (body["steps"] + 3) * max(old_period, new_period) + 0.5
             while time.monotonic() < end:
                 message = ws.recv_json()
                 if message["type"] == "state":
