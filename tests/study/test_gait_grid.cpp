@@ -3,6 +3,7 @@
 // that do not depend on the number of threads.
 #include "engine/solution_io.hpp"
 #include "reference_robot.hpp"
+#include "refused_field.hpp"
 #include "study/study_io.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -17,16 +18,7 @@ namespace {
 
 using test_support::robot;
 
-// The refused field of what `f` throws, "" when it throws no ParameterError.
-template <class F>
-std::string refused_field(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.field();
-  }
-  return "";
-}
+using test_support::refused_field;
 
 TEST(GaitGrid, PointsAreInCOrderTheLastAxisFastest) {
   const GaitGrid grid{

@@ -2,6 +2,7 @@
 // own: a fine sweep around the optimum, the optimum's neighbours solved cold, refused gaits never
 // taken, the speed held, the same path on any number of threads, and every refusal named.
 #include "reference_robot.hpp"
+#include "refused_field.hpp"
 #include "study/gait_optimizer.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -120,15 +121,7 @@ TEST(Optimizer, TheEvaluationBudgetStopsTheSearch) {
   EXPECT_EQ(r.evaluations, 7);
 }
 
-template <class F>
-std::string refused_field(F f) {
-  try {
-    f();
-  } catch (const ParameterError& e) {
-    return e.field();
-  }
-  return "";
-}
+using test_support::refused_field;
 
 std::string refused(const OptimizeOptions& options, const GaitParameters& start = {}) {
   try {
