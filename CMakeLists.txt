@@ -47,8 +47,6 @@ if(BOPBOP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "BOPBOP_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  # Coverage feedback from all of our code, not only the fuzz targets' own files.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 if(BOPBOP_PYTHON)
@@ -83,6 +81,15 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(server)
+if(BOPBOP_FUZZ)
+  # Coverage feedback from the code that takes outside input (the parsers and checkers the fuzz
+  # targets feed, and the targets themselves: tests/fuzz), not from the numerics: instrumenting
+  # every comparison of the dynamics made the sanitized tests, which share this build, 3.4 times
+  # slower.
+  set(fuzzed engine/gait.cpp engine/solution_io.cpp engine/urdf.cpp server/http/message.cpp
+             server/http/static_files.cpp server/api/error_answers.cpp)
+  set_source_files_properties(${fuzzed} DIRECTORY engine server PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 if(BOPBOP_PYTHON)
   add_subdirectory(python)
 endif()

@@ -97,7 +97,7 @@ Fall other_fall(Fall::Cause cause, Side foot, const std::string& what, const Vec
 
 Topple::Topple(const Model& model, const World& world, const std::vector<Pose>& poses, const SoleEdge& edge,
                Side support)
-    : model_(model), world_(world), start_(poses), support_(support) {
+    : model_(model), world_(world), start_(poses) {
   point_ = 0.5 * (edge.from + edge.to);
   // u = z x n: a positive turn about u takes a point above the edge towards n, the outward normal.
   axis_ = kUp.cross(edge.outward).normalized();

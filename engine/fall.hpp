@@ -77,7 +77,6 @@ class Topple {
   const Model& model_;
   const World& world_;
   std::vector<Pose> start_;  // the links' world poses when it tipped
-  Side support_;
   Vec3 point_, axis_;  // E and u: a positive θ turns the robot outwards
   Vec3 com_start_;
   std::vector<bool> falls_;  // by link: may meet the ground

@@ -70,8 +70,14 @@ export async function api(server, method, pathname, body) {
   return { status: response.status, body: text ? JSON.parse(text) : null };
 }
 
-// Resolves with the first truthy value of `condition()`, asked every `interval` ms.
+// Every wait is stretched by BOPBOP_TEST_TIME_SCALE (scripts/test-sanitized sets it, since ASan
+// slows the server several times over): the tests assert what happens, not how fast.
+export const TIME_SCALE = Number(process.env.BOPBOP_TEST_TIME_SCALE || 1);
+
+// Resolves with the first truthy value of `condition()`, asked every `interval` ms, within
+// `timeout` ms (times TIME_SCALE).
 export async function until(condition, { timeout = 10000, interval = 100, message = 'condition' } = {}) {
+  timeout *= TIME_SCALE;
   const end = Date.now() + timeout;
   for (;;) {
     const value = await condition();

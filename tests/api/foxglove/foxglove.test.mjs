@@ -199,11 +199,10 @@ describe('the Foxglove endpoint', () => {
       await session.subscribe('/tf');
       await session.subscribe('/joint_states');
       await session.subscribe('/bopbop/power');
-      await sleep(3000);
+      await until(() => session.received('/tf').length >= 90, { timeout: 3000, message: '90 /tf messages' });
       const transforms = session.received('/tf');
       const joints = session.received('/joint_states');
       const power = session.received('/bopbop/power');
-      assert.ok(transforms.length >= 90, `only ${transforms.length} /tf messages in 3 s`);
       // Simulated time goes up one display period per message (to the motion cycle it falls in):
       // none lost, none repeated.
       for (let i = 1; i < transforms.length; ++i) {
@@ -455,9 +454,8 @@ describe('the Foxglove endpoint', () => {
         assert.match(statuses.at(-1).message, expected);
       }
       const seen = watcher.received('/tf').length, frames = state.count;
-      await sleep(500);
-      assert.ok(watcher.received('/tf').length > seen + 15, 'the other Foxglove client stopped getting /tf');
-      assert.ok(state.count > frames + 15, 'the /ws client stopped getting frames');
+      await until(() => watcher.received('/tf').length > seen + 15, { timeout: 500, message: '/tf to the other client' });
+      await until(() => state.count > frames + 15, { timeout: 500, message: 'frames to the /ws client' });
       assert.equal(raw.readyState, WebSocket.OPEN, 'a client that sent garbage is answered, not cut');
       // A message over the transport's limit (4 KiB) is another matter: closed with 1009, as on /ws.
       const closed = new Promise((resolve) => raw.once('close', resolve));
@@ -465,8 +463,7 @@ describe('the Foxglove endpoint', () => {
       assert.equal(await closed, 1009);
       await sleep(200);
       const still = watcher.received('/tf').length;
-      await sleep(300);
-      assert.ok(watcher.received('/tf').length > still);
+      await until(() => watcher.received('/tf').length > still, { timeout: 300, message: '/tf after the close' });
     } finally {
       raw.terminate();
       state.close();
