@@ -3,20 +3,23 @@
 import { askForToken, forgetToken, keepToken, savedToken } from './token.js';
 
 export class ApiError extends Error {
-  constructor(status, { code = 'error', message = 'request failed', field = '' } = {}) {
+  constructor(status, { code = 'error', message = 'request failed', field = '' } = {}, retryAfter = NaN) {
     super(message);
     this.status = status;  // 0: the server could not be reached
     this.code = code;
     this.field = field;
+    this.retryAfter = retryAfter;  // s, from a 429's Retry-After header (NaN without one)
   }
 }
 
 // A change the server refuses for want of its access token (401) asks for the token and is
-// sent again with it; cancelling the question gives the 401's error.
-export async function request(method, path, body) {
+// sent again with it; cancelling the question gives the 401's error. askToken false: the saved
+// token is sent, but a 401 is given back without asking (what the page sends by itself, a
+// preview while dragging, must not open a dialog under the pointer).
+export async function request(method, path, body, { askToken = true } = {}) {
   let token = savedToken();
   let response = await send(method, path, body, token);
-  while (response.status === 401) {
+  while (response.status === 401 && askToken) {
     if (token) forgetToken();
     token = await askForToken(Boolean(token));
     if (token === null) break;
@@ -32,7 +35,10 @@ export async function request(method, path, body) {
       throw new ApiError(response.status, { code: 'bad_response', message: `${method} ${path}: the answer is not JSON` });
     }
   }
-  if (!response.ok) throw new ApiError(response.status, data?.error ?? { message: `${method} ${path}: HTTP ${response.status}` });
+  if (!response.ok) {
+    throw new ApiError(response.status, data?.error ?? { message: `${method} ${path}: HTTP ${response.status}` },
+      Number(response.headers.get('Retry-After') ?? NaN));
+  }
   return data;
 }
 
@@ -53,5 +59,5 @@ async function send(method, path, body, token) {
 
 export const get = (path) => request('GET', path);
 export const put = (path, body) => request('PUT', path, body);
-export const post = (path, body) => request('POST', path, body);
+export const post = (path, body, options) => request('POST', path, body, options);
 export const del = (path) => request('DELETE', path);

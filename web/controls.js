@@ -34,12 +34,14 @@ class NumberPair {
 }
 
 export class GaitControls {
-  // model: GET /api/model; openapi: GET /api/openapi.json; onSchedule(rows): the edited schedule;
-  // onAccepted(): a change was accepted (the page shows where its summary will be)
-  constructor(form, model, openapi, onSchedule, onAccepted) {
+  // model: GET /api/model; openapi: GET /api/openapi.json; hooks:
+  //   onSchedule(rows): the schedule edited, its complete rows only;
+  //   onChange(): the form's values changed, typed, dragged or filled (values(), differs() say how);
+  //   onApply(): the form is sent;
+  //   onAccepted(): a change was accepted (the page shows where its summary will be).
+  constructor(form, model, openapi, hooks) {
     this.form = form;
-    this.onSchedule = onSchedule;
-    this.onAccepted = onAccepted;
+    this.hooks = hooks;
     this.period = new NumberPair(form.querySelector('#period-range'), form.querySelector('#period-number'),
       form.querySelector('#period-hint'), rangeOf(openapi, 'GaitParameters', 'step_period'), 0.005, 's');
     this.length = new NumberPair(form.querySelector('#length-range'), form.querySelector('#length-number'),
@@ -53,7 +55,7 @@ export class GaitControls {
     this.fallen = form.querySelector('#gait-fallen');
     this.choice = form.querySelector('#gait-choice');
     this.choiceText = this.choice.querySelector('p');
-    this.differs = form.querySelector('#gait-differs');
+    this.differsLine = form.querySelector('#gait-differs');
     this.walking = null;    // the gait being walked, for Revert
     this.dirty = false;     // edited since last filled: a gait announced by the server must not overwrite it
     this.awaiting = false;  // this page's change is accepted and on its way: the form holds where it goes
@@ -80,7 +82,21 @@ export class GaitControls {
   edited() {
     this.dirty = true;
     this.showDifference();
-    this.onSchedule(this.schedule().filter((s) => [s.until, s.x, s.y].every(Number.isFinite)));
+    this.hooks.onSchedule(this.schedule().filter((s) => [s.until, s.x, s.y].every(Number.isFinite)));
+    this.hooks.onChange();
+  }
+
+  // Row i's point moved to (x, y) m (the sole drawing): the table takes it as if typed.
+  setPoint(i, x, y) {
+    const row = this.rows.rows[i];
+    if (!row) return;
+    for (const [key, value] of [['x', x], ['y', y]]) {
+      const input = row.querySelector(`input[data-key="${key}"]`);
+      if (Number(input.value) === value && input.value !== '') continue;
+      input.value = String(value);
+      input.dispatchEvent(new Event('input'));  // not bubbling: the input's own listeners (its error mark), not the form's
+    }
+    this.edited();
   }
 
   // gait: {step_period, step_length, zmp_schedule}
@@ -91,8 +107,9 @@ export class GaitControls {
     for (const segment of gait.zmp_schedule) this.addRow(segment);
     this.dirty = false;
     clearErrors(this.form);
-    this.onSchedule(gait.zmp_schedule);
+    this.hooks.onSchedule(gait.zmp_schedule);
     this.showDifference();
+    this.hooks.onChange();
   }
 
   // The server announced the gait it walks: shown unless the person is editing another one, or
@@ -103,13 +120,17 @@ export class GaitControls {
     this.showDifference();
   }
 
-  // Says when the form holds another gait than the one walked: its values are not what is seen.
-  showDifference() {
-    const same = this.walking && JSON.stringify(this.values()) === JSON.stringify({
+  // Whether the form holds another gait than the one walked (or none is known yet).
+  differs() {
+    return !this.walking || JSON.stringify(this.values()) !== JSON.stringify({
       step_period: this.walking.step_period, step_length: this.walking.step_length,
       zmp_schedule: this.walking.zmp_schedule.map(({ until, x, y }) => ({ until, x, y: y ?? 0 })),
     });
-    this.differs.hidden = Boolean(same) || this.awaiting;
+  }
+
+  // Says when the form holds another gait than the one walked: its values are not what is seen.
+  showDifference() {
+    this.differsLine.hidden = !this.differs() || this.awaiting;
   }
 
   // Add row: the last segment split in two at the middle of its phases, so that the schedule
@@ -201,6 +222,7 @@ export class GaitControls {
     this.refusal = '';
     this.arrivedEarly = null;
     this.setStatus('Solving…');
+    this.hooks.onApply();
     this.apply.disabled = true;
     this.busy = true;
     try {
@@ -225,7 +247,7 @@ export class GaitControls {
     const early = this.arrivedEarly;
     if (this.awaiting && early && JSON.stringify(early.gait) === JSON.stringify(solved.gait)) this.taken(early);
     this.showDifference();
-    this.onAccepted();
+    this.hooks.onAccepted();
   }
 
   refused(error) {

@@ -9,13 +9,17 @@ import { ConnectionIndicator } from './connection.js';
 import { GaitControls } from './controls.js';
 import { FallNotice } from './fall.js';
 import { clearUnreachable } from './errors.js';
+import { Ghost } from './ghost.js';
 import { bindShortcuts } from './keyboard.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
 import { LivePlots } from './plots.js';
 import { Presets } from './presets.js';
+import { Preview } from './preview.js';
+import { PreviewSummary } from './preview_summary.js';
 import { Robot } from './robot.js';
 import { SimControls } from './sim.js';
+import { SoleDrawing } from './sole_drawing.js';
 import { GaitSummary } from './summary.js';
 import { Tabs } from './tabs.js';
 import { Viewer } from './viewer.js';
@@ -25,8 +29,8 @@ const connection = new ConnectionIndicator($('connection'));
 const metrics = new Metrics();
 
 // The page's diagnostic handle, for the browser tests and for a person in the console.
-// camera() and plots() are set once the view is built.
-const diagnostics = { metrics: () => metrics.summary(), camera: () => null, plots: () => null };
+// camera(), plots() and preview() are set once the view is built.
+const diagnostics = { metrics: () => metrics.summary(), camera: () => null, plots: () => null, preview: () => null };
 globalThis.bopbop = diagnostics;
 
 // The server's session, named by the stream's hello: another id than the last one is a
@@ -118,7 +122,8 @@ class LiveView {
     metrics.mark('renderer');
     this.robot = new Robot(model);
     this.marks = new GroundMarks(model, this.robot);
-    this.viewer.scene.add(this.robot.root, this.marks.group);
+    this.ghost = new Ghost(model, this.robot);
+    this.viewer.scene.add(this.robot.root, this.marks.group, this.ghost.group);
     // Only a head start: the first draw compiles whatever is left, and three.js reports a shader
     // that fails there itself. A failure here costs time, not the picture: a warning says so.
     this.viewer.prepare().catch((error) => console.warn('BopBop: shaders not compiled ahead of the first draw:', error));
@@ -147,6 +152,7 @@ class LiveView {
       this.viewer.start();  // nothing to draw before the first frame: no empty first render
     }
     this.marks.apply(frame);
+    this.ghost.follow(frame);
     const pelvis = frame.links[this.pelvis].position;
     this.cameras.track(pelvis[0], pelvis[1]);
     this.viewer.centreGround(pelvis[0], pelvis[1]);
@@ -171,8 +177,21 @@ class Controls {
     this.walk = undefined;     // the walk's state in the last frame (none yet)
     this.lastTime = -Infinity; // the simulated time of the last frame
     this.summary = new GaitSummary($('summary-list'), $('summary-pending'));
-    this.gait = new GaitControls($('gait-form'), model, openapi, (rows) => view.marks.setSchedule(rows, this.walkingPeriod),
-      () => $('summary').scrollIntoView({ block: 'nearest' }));
+    this.previewSummary = new PreviewSummary($('preview'));
+    this.preview = new Preview({ ghost: view.ghost, key: $('ghost-key'), summary: this.previewSummary, metrics,
+      render: () => view.viewer.requestRender() });
+    view.viewer.afterRender.push(() => this.preview.drawn());
+    this.sole = new SoleDrawing($('sole-drawing'), model.sole, (i, x, y) => this.gait.setPoint(i, x, y));
+    this.gait = new GaitControls($('gait-form'), model, openapi, {
+      onSchedule: (rows) => view.marks.setSchedule(rows, this.walkingPeriod),
+      // Every change of the form is previewed; the drawing follows the table's numbers.
+      onChange: () => {
+        this.sole.show(this.gait.schedule());
+        this.preview.want(this.gait.values(), this.gait.differs());
+      },
+      onApply: () => this.preview.clear(),
+      onAccepted: () => $('summary').scrollIntoView({ block: 'nearest' }),
+    });
     this.presets = new Presets($('presets'), this.gait);
     this.sim = new SimControls($('sim'), openapi);
     this.fall = new FallNotice($('tipping'), () => this.sim.reset());
@@ -188,6 +207,7 @@ class Controls {
   showWalking(solved) {
     this.walkingPeriod = solved.gait.step_period;
     this.summary.show(solved);
+    this.previewSummary.live(solved.summary);
     this.gait.walkingGait(solved.gait);
     this.sweep.walkingGait(solved.gait);
   }
@@ -309,6 +329,7 @@ async function start() {
   diagnostics.camera = () => view.cameras.view();
   diagnostics.plots = () => view.plots.shown();
   const controls = new Controls(model, openapi, view);
+  diagnostics.preview = () => controls.preview.state();
   controls.showGait(liveGait);
   controls.presets.reload();
   wireStream(stream, view, controls);

@@ -1,6 +1,7 @@
 // What the page costs, measured where it is spent: the time from opening the page to the first
 // drawn robot, and per state frame the cost of applying it (parse, poses, marks, plot buffers)
-// and of redrawing the plots. Read in the browser as bopbop.metrics() (docs/performance.md).
+// and of redrawing the plots, and the preview's time from a change of the form to its drawing.
+// Read in the browser as bopbop.metrics() (docs/performance.md).
 
 const KEPT = 600;  // the last 10 s at 60 Hz
 
@@ -29,6 +30,8 @@ export class Metrics {
     this.apply = new Samples();
     this.plots = new Samples();
     this.render = new Samples();
+    this.preview = new Samples();       // from a change of the gait form to its preview drawn
+    this.previewApply = new Samples();  // to put a preview's answer into the ghost and the summary
   }
 
   // The stages of startup, once each, as User Timing marks (DevTools shows them on its timeline).
@@ -45,6 +48,7 @@ export class Metrics {
   summary() {
     const stages = Object.fromEntries(performance.getEntriesByType('mark')
       .filter((m) => m.name.startsWith('bopbop:')).map((m) => [m.name.slice(7), m.startTime]));
-    return { firstRobot: this.firstRobot, stages, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary() };
+    return { firstRobot: this.firstRobot, stages, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary(),
+      preview: this.preview.summary(), previewApply: this.previewApply.summary() };
   }
 }
