@@ -30,7 +30,7 @@ const metrics = new Metrics();
 
 // The page's diagnostic handle, for the browser tests and for a person in the console.
 // camera(), plots() and preview() are set once the view is built.
-const diagnostics = { metrics: () => metrics.summary(), camera: () => null, plots: () => null, preview: () => null };
+const diagnostics = { metrics: (since) => metrics.summary(since), camera: () => null, plots: () => null, preview: () => null };
 globalThis.bopbop = diagnostics;
 
 // The server's session, named by the stream's hello: another id than the last one is a

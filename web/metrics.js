@@ -16,9 +16,12 @@ class Samples {
     this.count += 1;
   }
 
-  summary() {
-    const n = Math.min(this.count, KEPT);
-    const sorted = Array.from(this.values.subarray(0, n)).sort((a, b) => a - b);
+  // since: the count from which on to summarise (the samples taken meanwhile, up to the last KEPT).
+  summary(since = 0) {
+    const n = Math.max(0, Math.min(this.count - since, KEPT));
+    const sorted = [];
+    for (let i = this.count - n; i < this.count; ++i) sorted.push(this.values[i % KEPT]);
+    sorted.sort((a, b) => a - b);
     const at = (q) => (n ? sorted[Math.min(n - 1, Math.floor(q * n))] : NaN);
     return { count: this.count, mean: n ? sorted.reduce((a, b) => a + b, 0) / n : NaN, p50: at(0.5), p95: at(0.95), max: n ? sorted[n - 1] : NaN };
   }
@@ -45,10 +48,12 @@ export class Metrics {
     this.mark('first-robot');
   }
 
-  summary() {
+  // since: {apply, plots, ...: a count} to summarise only what came after it (a benchmark's window).
+  summary(since = {}) {
     const stages = Object.fromEntries(performance.getEntriesByType('mark')
       .filter((m) => m.name.startsWith('bopbop:')).map((m) => [m.name.slice(7), m.startTime]));
-    return { firstRobot: this.firstRobot, stages, apply: this.apply.summary(), plots: this.plots.summary(), render: this.render.summary(),
-      preview: this.preview.summary(), previewApply: this.previewApply.summary() };
+    const of = (name) => this[name].summary(since[name]);
+    return { firstRobot: this.firstRobot, stages, apply: of('apply'), plots: of('plots'), render: of('render'),
+      preview: of('preview'), previewApply: of('previewApply') };
   }
 }
