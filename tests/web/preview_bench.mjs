@@ -21,21 +21,24 @@ const INTERVAL = 16;  // ms between input events: a mouse moving at 60 Hz
 
 // In the page: moves the slider to and fro over 0.80 to 0.95 s (never the walked 0.75 s,
 // which is no candidate), one input event per tick, as the
-// browser sends them while a person drags. Resolves with the number of events and the last value.
-function drag({ seconds, interval }) {
+// browser sends them while a person drags. Resolves with the number of events, the last value
+// and how long the drag took (ms: more than asked when the page's timers run late).
+// dispatch false: the same ticks without events, the baseline of how late the page's timers run.
+function drag({ seconds, interval, dispatch }) {
   const range = document.getElementById('period-range');
   const values = [];
   for (let v = 0.8; v <= 0.95 + 1e-9; v += 0.005) values.push(v.toFixed(3));
   const ticks = Math.round((1000 * seconds) / interval);
+  const begin = performance.now();
   return new Promise((resolve) => {
     let i = 0;
     const timer = setInterval(() => {
       const k = i % (2 * values.length - 2);
       range.value = values[k < values.length ? k : 2 * values.length - 2 - k];
-      range.dispatchEvent(new Event('input', { bubbles: true }));
+      if (dispatch) range.dispatchEvent(new Event('input', { bubbles: true }));
       if (++i === ticks) {
         clearInterval(timer);
-        resolve({ events: i, last: Number(range.value) });
+        resolve({ events: i, last: Number(range.value), took: performance.now() - begin });
       }
     }, interval);
   });
@@ -61,9 +64,10 @@ try {
     await page.locator('#gait-revert').click();  // no preview: each drag starts from the walked gait
     trips = [];
     solves = [];
+    const idle = await page.evaluate(drag, { seconds: Number(values.seconds), interval: INTERVAL, dispatch: false });
     const before = await page.evaluate(() => globalThis.bopbop.metrics());
     const sentBefore = (await page.evaluate(() => globalThis.bopbop.preview())).sent;
-    const { events, last } = await page.evaluate(drag, { seconds: Number(values.seconds), interval: INTERVAL });
+    const { events, last, took } = await page.evaluate(drag, { seconds: Number(values.seconds), interval: INTERVAL, dispatch: true });
     // The drag's last value previewed and drawn: every input event of it has its time.
     await page.waitForFunction((n) => globalThis.bopbop.metrics().preview.count >= n, before.preview.count + events, { timeout: 30000 });
     const shown = await page.evaluate(() => globalThis.bopbop.preview());
@@ -71,7 +75,8 @@ try {
     const since = Object.fromEntries(['apply', 'plots', 'render', 'preview', 'previewApply'].map((k) => [k, before[k].count]));
     const m = await page.evaluate((s) => globalThis.bopbop.metrics(s), since);
     const row = (name, s, count) => console.log(`  ${name.padEnd(38)} n ${String(count).padStart(4)}  p50 ${ms(s.p50)}  p95 ${ms(s.p95)}  max ${ms(s.max)}`);
-    console.log(`run ${run}: ${events} input events, ${shown.sent - sentBefore} requests sent (one in flight at most)`);
+    console.log(`run ${run}: ${events} input events over ${(took / 1000).toFixed(2)} s (the same ticks with no event: `
+      + `${(idle.took / 1000).toFixed(2)} s), ${shown.sent - sentBefore} requests sent (one in flight at most)`);
     row('input event -> preview drawn', m.preview, m.preview.count - before.preview.count);
     row('request round trip (browser)', quantiles(trips), trips.length);
     row('solve time in the answer (server)', quantiles(solves), solves.length);
