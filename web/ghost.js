@@ -4,10 +4,10 @@
 // robot's current support foot, mirrored in y when that is the left foot. The page draws the
 // server's points as they are; it computes nothing of the gait.
 import * as THREE from 'three';
+import { colour } from './marks.js';
 
 const MAX_POINTS = 256;  // samples per trace kept: a 1.2 s step at 60 Hz is 73, and `rate` may be higher
 const LIFT = 0.0015;     // m above the ground: over the live marks' 1.2 mm, under nothing else
-const colour = { pen: 0x8a2be2, zmp: 0xe0332b, com: 0x1f6fe0 };
 
 // One trace: a line on a preallocated buffer, so that an answer allocates nothing in three.js.
 function makeTrace(hex) {

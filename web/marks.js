@@ -8,7 +8,8 @@ const FOOTPRINTS = 16;     // past steps kept on the ground
 const TRAIL_POINTS = 1800; // pen points kept: 30 s at 60 Hz
 const LIFT = 0.0012;       // m above the ground, so the marks do not flicker with the floor
 
-const colour = { zmp: 0xe0332b, com: 0x1f6fe0, pen: 0x8a2be2, schedule: 0xe89a00, print: 0x6b7280, support: 0x1e8a4c };
+// Shared with the preview's ghost (ghost.js), which draws the same quantities of a candidate gait.
+export const colour = { zmp: 0xe0332b, com: 0x1f6fe0, pen: 0x8a2be2, schedule: 0xe89a00, print: 0x6b7280, support: 0x1e8a4c };
 
 // Marks on the sole must show through the foot that stands on them.
 function overlay(material) {
