@@ -303,6 +303,39 @@ describe('the preview while dragging', () => {
     await page.locator('#gait-revert').click();
   });
 
+  test('a superseded answer is dropped, and a value the server does not take says why in the page\'s terms', async () => {
+    await fromReference();
+    let answered = 0;
+    const solve = (url) => url.pathname === '/api/solve';
+    // The first request answered as one that a newer request of the same client overtook.
+    await page.route(solve, (route) => {
+      if (answered++ > 0) return route.continue();
+      return route.fulfill({ status: 409, contentType: 'application/json',
+        body: JSON.stringify({ error: { code: 'superseded', message: 'a newer preview from this client replaced this one', field: '' } }) });
+    });
+    try {
+      await page.locator('#length-number').fill('0.22');
+      await until(async () => answered === 1, { message: 'the first request' });
+      await rendered(page, 2);
+      assert.ok(await page.locator('#preview').isHidden(), 'nothing shown for a superseded answer');
+      assert.equal((await preview()).candidate, null);
+      await page.locator('#length-number').fill('0.23');
+      await previewOfForm();
+      assert.equal(await page.locator('#preview .preview-line').textContent(), '');
+    } finally {
+      await page.unroute(solve);
+    }
+    // An empty field: the server's 400, in the words the form uses.
+    const refused = await api(server, 'POST', '/api/solve', { ...(await formValues()), step_period: null });
+    assert.equal(refused.status, 400);
+    await page.locator('#period-number').fill('');
+    await until(async () => (await page.locator('#preview .preview-line').textContent()) === 'Not a gait the server takes: step period: not a number.',
+      { message: `the refusal (the server's: "${refused.body.error.message}")` });
+    assert.match(refused.body.error.message, /^step_period must be a number, got null/);
+    assert.equal((await preview()).ghost.shown, false);
+    await page.locator('#gait-revert').click();
+  });
+
   test('in sequence: drag, see the preview, apply, watch the walk take it, drag to something infeasible, cancel', async () => {
     await fromReference();
     errors.length = 0;
