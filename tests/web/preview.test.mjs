@@ -162,6 +162,18 @@ describe('the preview while dragging', () => {
     }
   };
 
+  // The page's first POST /api/solve from now answered by the test with `status` and `error`
+  // (and `headers`), the later ones by the server. {sent(): requests seen, remove()}.
+  const answerFirstSolve = async (status, error, headers = {}) => {
+    let sent = 0;
+    const solve = (url) => url.pathname === '/api/solve';
+    await page.route(solve, (route) => {
+      if (sent++ > 0) return route.continue();
+      return route.fulfill({ status, headers, contentType: 'application/json', body: JSON.stringify({ error: { field: '', ...error } }) });
+    });
+    return { sent: () => sent, remove: () => page.unroute(solve) };
+  };
+
   test('dragging a slider shows the ghost and the candidate beside the live gait, as POST /api/solve answers it; the walk is untouched', async () => {
     await fromReference();
     const walked = await liveGait();
@@ -281,13 +293,7 @@ describe('the preview while dragging', () => {
 
   test('a 429 waits and then previews the newest value', async () => {
     await fromReference();
-    let refused = 0;
-    const solve = (url) => url.pathname === '/api/solve';
-    await page.route(solve, (route) => {
-      if (refused++ > 0) return route.continue();
-      return route.fulfill({ status: 429, headers: { 'Retry-After': '1' }, contentType: 'application/json',
-        body: JSON.stringify({ error: { code: 'too_many_requests', message: 'busy', field: '' } }) });
-    });
+    const busy = await answerFirstSolve(429, { code: 'too_many_requests', message: 'busy' }, { 'Retry-After': '1' });
     try {
       await page.locator('#length-number').fill('0.22');
       await until(async () => /^The server is busy: the preview waits 1 s\.$/.test(await page.locator('#preview .preview-line').textContent()),
@@ -295,27 +301,21 @@ describe('the preview while dragging', () => {
       const begin = Date.now();
       await previewOfForm();
       assert.ok(Date.now() - begin > 500, 'the preview came after the wait');
-      assert.equal(refused, 2, 'sent once more, after the wait');
+      assert.equal(busy.sent(), 2, 'sent once more, after the wait');
       assert.equal(await page.locator('#preview .preview-line').textContent(), '');
     } finally {
-      await page.unroute(solve);
+      await busy.remove();
     }
     await page.locator('#gait-revert').click();
   });
 
   test('a superseded answer is dropped, and a value the server does not take says why in the page\'s terms', async () => {
     await fromReference();
-    let answered = 0;
-    const solve = (url) => url.pathname === '/api/solve';
     // The first request answered as one that a newer request of the same client overtook.
-    await page.route(solve, (route) => {
-      if (answered++ > 0) return route.continue();
-      return route.fulfill({ status: 409, contentType: 'application/json',
-        body: JSON.stringify({ error: { code: 'superseded', message: 'a newer preview from this client replaced this one', field: '' } }) });
-    });
+    const overtaken = await answerFirstSolve(409, { code: 'superseded', message: 'a newer preview from this client replaced this one' });
     try {
       await page.locator('#length-number').fill('0.22');
-      await until(async () => answered === 1, { message: 'the first request' });
+      await until(async () => overtaken.sent() === 1, { message: 'the first request' });
       await rendered(page, 2);
       assert.ok(await page.locator('#preview').isHidden(), 'nothing shown for a superseded answer');
       assert.equal((await preview()).candidate, null);
@@ -323,7 +323,7 @@ describe('the preview while dragging', () => {
       await previewOfForm();
       assert.equal(await page.locator('#preview .preview-line').textContent(), '');
     } finally {
-      await page.unroute(solve);
+      await overtaken.remove();
     }
     // An empty field: the server's 400, in the words the form uses.
     const refused = await api(server, 'POST', '/api/solve', { ...(await formValues()), step_period: null });
