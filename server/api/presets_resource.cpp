@@ -11,18 +11,20 @@ using nlohmann::json;
 
 namespace {
 
-// {"presets": [{"name", "gait"}, ...]} sorted by name: GET /api/presets' body and the event's list.
+// {"presets": [{"name", "gait"}, ...]} sorted by name: GET /api/presets' body.
 json preset_list(const PresetStore& store) {
   json presets = json::array();
   for (const auto& [name, gait] : store.list()) presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
   return presets;
 }
 
-// Tells every WebSocket client that the list changed (after it has, on disk), so that pages
-// follow each other's saves: {"type": "presets", "change": "saved" | "deleted", "name", "presets": [...]}.
-void announce(ApiContext& context, const char* change, const std::string& name) {
-  context.broadcast.send_event(
-      json{{"type", "presets"}, {"change", change}, {"name", name}, {"presets", preset_list(context.presets)}}.dump());
+// Tells every WebSocket client of the change (after it is on disk), so that pages follow each
+// other's saves: {"type": "presets", "change": "saved", "name", "gait"} or {..., "deleted",
+// "name"}. The preset, not the list: a save costs the same with one preset kept or a thousand.
+void announce(ApiContext& context, const char* change, const std::string& name, const GaitParameters* gait) {
+  json event{{"type", "presets"}, {"change", change}, {"name", name}};
+  if (gait) event["gait"] = gait_to_json(*gait);
+  context.broadcast.send_event(event.dump());
 }
 
 }  // namespace
@@ -47,7 +49,7 @@ void put_preset(ApiContext& context, Call& call) {
   validate(gait, context.robot.model.sole);
   context.workers.run(call.request, call.respond, [&context, name, gait] {
     const bool created = context.presets.put(name, gait);
-    announce(context, "saved", name);
+    announce(context, "saved", name, &gait);
     ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
     if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
     return response;
@@ -59,7 +61,7 @@ void delete_preset(ApiContext& context, Call& call) {
   PresetStore::check_name(name);
   context.workers.run(call.request, call.respond, [&context, name] {
     if (!context.presets.remove(name)) throw ApiError(404, "not_found", "no preset " + name);
-    announce(context, "deleted", name);
+    announce(context, "deleted", name, nullptr);
     ApiResponse response;
     response.status = 204;
     response.content_type.clear();

@@ -126,14 +126,16 @@ class Session(ServerTestCase):
         self.addCleanup(ws.close)
         status, _ = self.server.json("PUT", "/api/presets/followed", {"step_period": 0.6})
         self.assertEqual(status, 201)
-        saved = next_event(ws, "presets", lambda m: any(p["name"] == "followed" for p in m["presets"]))
-        entry = next(p for p in saved["presets"] if p["name"] == "followed")
-        self.assertEqual(entry["gait"]["step_period"], 0.6)
-        self.assertEqual(self.server.json("GET", "/api/presets")[1]["presets"], saved["presets"])
+        saved = next_event(ws, "presets", lambda m: m["name"] == "followed")
+        self.assertEqual(saved["change"], "saved")
+        self.assertEqual(saved["gait"]["step_period"], 0.6)
+        self.assertEqual(self.server.json("GET", "/api/presets/followed")[1]["gait"], saved["gait"])
         status, _, _ = self.server.request("DELETE", "/api/presets/followed")
         self.assertEqual(status, 204)
         deleted = next_event(ws, "presets")
-        self.assertNotIn("followed", [p["name"] for p in deleted["presets"]])
+        self.assertEqual((deleted["change"], deleted["name"]), ("deleted", "followed"))
+        self.assertNotIn("gait", deleted)
+        self.assertEqual(self.server.request("GET", "/api/presets/followed")[0], 404)
 
 
 class AutoReset(unittest.TestCase):

@@ -143,8 +143,8 @@ class Stream(ServerTestCase):
             ws.close()
         self.assertEqual([(m["change"], m["name"]) for m in announced],
                          [("saved", "announced"), ("deleted", "announced")])
-        self.assertIn("announced", [p["name"] for p in announced[0]["presets"]])  # the list after the change
-        self.assertNotIn("announced", [p["name"] for p in announced[1]["presets"]])
+        self.assertEqual(announced[0]["gait"]["step_period"], 0.6)  # the preset as saved
+        self.assertNotIn("gait", announced[1])
 
     def test_a_client_that_never_reads_loses_frames_not_server_memory(self):
         stalled = self.server.websocket(receive_buffer=4096)  # reads nothing after the handshake
