@@ -153,6 +153,13 @@ json solution_to_json(const Solution& sol, const Model& model) {
           {"samples", samples}};
 }
 
+void write_samples_csv_columns(const Model& model, std::ostream& out) {
+  out << "t";
+  for (const char* quantity : {"q", "qd", "qdd", "torque", "power"})
+    for (const Joint& j : model.joints) out << "," << quantity << ":" << j.name;
+  out << ",zmp_x,zmp_y,com_x,com_y,com_z,pen_x,pen_y,pen_z";
+}
+
 void write_solution_csv(const Solution& sol, const Model& model, std::ostream& out) {
   const Summary& sm = sol.summary;
   const auto values = summary_values(sm);
@@ -161,10 +168,8 @@ void write_solution_csv(const Solution& sol, const Model& model, std::ostream& o
       << " m, support_foot " << side_name(sol.support) << ", positions in the support-foot frame\n";
   out << "# converged " << (sm.converged ? "true" : "false") << "\n";
   for (std::size_t i = 0; i < values.size(); ++i) out << "# " << kSummaryFields[i] << " " << values[i] << "\n";
-  out << "t";
-  for (const char* quantity : {"q", "qd", "qdd", "torque", "power"})
-    for (const Joint& j : model.joints) out << "," << quantity << ":" << j.name;
-  out << ",zmp_x,zmp_y,com_x,com_y,com_z,pen_x,pen_y,pen_z\n";
+  write_samples_csv_columns(model, out);
+  out << "\n";
   const Samples& s = sol.samples;
   for (std::size_t k = 0; k < s.size(); ++k) {
     out << s.t[k];

@@ -27,6 +27,9 @@ nlohmann::json solution_to_json(const Solution& solution, const Model& model);
 /// One row per sample, one column per quantity and joint (q:right_knee_pitch, ...), the summary
 /// as '#' lines on top; SI units, positions in the support-foot frame. Errors are `out`'s state.
 void write_solution_csv(const Solution& solution, const Model& model, std::ostream& out);
+/// The column names of write_solution_csv()'s rows, comma-separated, without the line's end:
+/// t, then q, qd, qdd, torque and power of each joint, zmp_x, zmp_y, com_x..z, pen_x..z.
+void write_samples_csv_columns(const Model& model, std::ostream& out);
 
 /// The summary's fields, in the order of the CSV forms.
 extern const std::vector<const char*> kSummaryFields;

@@ -1,6 +1,6 @@
 # The server side, one library per role, each depending only on those below it (the rule that
 # tests/layout/check_includes.py checks, docs/architecture.md):
-#   cli -> api -> (http, study) -> engine
+#   cli -> api -> (http, study, record) -> engine (record: on nothing)
 find_package(Boost 1.74 REQUIRED)
 
 # The transport: sockets, HTTP and WebSocket sessions, the broadcast, static files, the access
@@ -24,17 +24,24 @@ add_library(bopbop_study STATIC study/gait_grid.cpp study/sweep_runner.cpp study
 target_include_directories(bopbop_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_study PUBLIC bopbop_engine Threads::Threads PRIVATE bopbop_warnings)
 
+# File formats of recordings (the MCAP writer): bytes and records only, nothing of gaits or of
+# the network, so that it depends on nothing of the project.
+add_library(bopbop_record STATIC record/mcap_writer.cpp)
+target_include_directories(bopbop_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bopbop_record PRIVATE bopbop_warnings)
+
 # The REST contract and the live walk it hosts: the route table, one file per resource, the
-# frames and messages of the stream, presets and sweep jobs.
+# frames and messages of the stream, presets, recordings and sweep jobs.
 add_library(bopbop_api STATIC
   api/router.cpp api/request_fields.cpp api/error_answers.cpp api/workers.cpp api/openapi.cpp
   api/gait_resource.cpp api/sim_resource.cpp api/solve_resource.cpp api/sweeps_resource.cpp
   api/presets_resource.cpp api/figures_resource.cpp api/stats_resource.cpp api/model_resource.cpp
   api/optimizations_resource.cpp api/frame_json.cpp api/json_appender.cpp api/live_simulation.cpp api/preset_store.cpp
   api/preview_clients.cpp api/job_table.cpp api/sweep_jobs.cpp api/optimization_jobs.cpp api/foxglove_channels.cpp
-  api/foxglove_messages.cpp api/foxglove_parameters.cpp api/foxglove_server.cpp)
+  api/foxglove_messages.cpp api/foxglove_parameters.cpp api/foxglove_server.cpp api/durable_files.cpp
+  api/walk_recorder.cpp api/recording_files.cpp api/recording_store.cpp api/recordings_resource.cpp)
 target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study PRIVATE bopbop_warnings)
+target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study bopbop_record PRIVATE bopbop_warnings)
 target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}")
 
 # The command line: `bopbop` and its subcommands.

@@ -6,6 +6,7 @@
 #include "optimization_jobs.hpp"
 #include "preset_store.hpp"
 #include "preview_clients.hpp"
+#include "recording_store.hpp"
 #include "sweep_jobs.hpp"
 #include "workers.hpp"
 
@@ -33,6 +34,8 @@ struct ApiContext {
   SweepJobs& sweeps;
   OptimizationJobs& optimizations;
   PresetStore& presets;
+  RecordingStore& recordings;
+  const std::string& urdf;  // the robot's URDF text, in recordings and on Foxglove's /robot_description
   const ApiLimits& limits;
   Workers& workers;                          // solves and disk writes, off the I/O threads
   http::CachedBody& figures;                 // GET /api/figures: two sweeps, made once

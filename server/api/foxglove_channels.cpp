@@ -137,12 +137,12 @@ json gait_schema() {
 json events_schema() {
   return object("foxglove.Log", "an event of the walk",
                 {{"timestamp", time_schema("simulated time")},
-                 {"level", integer("2 info (step, reset, gait), 3 warning (push), 4 error (tipping)")},
+                 {"level", integer("2 info (step, reset, gait, pause, resume), 3 warning (push), 4 error (tipping)")},
                  {"message", text("what happened")},
                  {"name", text("bopbop/EVENT, EVENT as below")},
                  {"file", text("empty")},
                  {"line", integer("0")},
-                 {"event", text("step, push, tipping, reset or gait")},
+                 {"event", text("step, push, tipping, reset, gait, pause or resume")},
                  {"step", integer("the step index at the event")}});
 }
 

@@ -229,11 +229,14 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
       events_.push_back({WalkEvent::push, text.str()});
     }
     if (f.tipping && !last_tipping_) events_.push_back({WalkEvent::tipping, "tipping: " + tipping_reason()});
+    if (f.paused != last_paused_)
+      events_.push_back(f.paused ? WalkEvent{WalkEvent::pause, "paused"} : WalkEvent{WalkEvent::resume, "resumed"});
   }
   last_index_ = f.index;
   last_step_ = f.step;
   last_tipping_ = f.tipping;
   last_pushed_ = pushed;
+  last_paused_ = f.paused;
   return events_;
 }
 
@@ -247,9 +250,14 @@ std::string FoxgloveWriter::gait(const Solution& gait, long step, double time) {
   return message.dump();
 }
 
+WalkEvent FoxgloveWriter::gait_taken(const Solution& gait) {
+  return {WalkEvent::gait, "gait taken: step period " + std::to_string(gait.gait.step_period) + " s, step length " +
+                               std::to_string(gait.gait.step_length) + " m"};
+}
+
 std::string FoxgloveWriter::event(const WalkEvent& event, const Frame& f) {
-  static const char* const kNames[] = {"step", "push", "tipping", "reset", "gait"};
-  static const int kLevels[] = {2, 3, 4, 2, 2};  // foxglove.LogLevel: info, warning, error
+  static const char* const kNames[] = {"step", "push", "tipping", "reset", "gait", "pause", "resume"};
+  static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2};  // foxglove.LogLevel: info, warning, error
   return nlohmann::json{{"timestamp", time_json(f.time)},
                         {"level", kLevels[event.kind]},
                         {"message", event.message},

@@ -19,7 +19,7 @@ std::uint64_t foxglove_time(double seconds);
 
 /// Something that happened in the walk, found by comparing a frame with the one before it.
 struct WalkEvent {
-  enum Kind { step, push, tipping, reset, gait } kind = step;
+  enum Kind { step, push, tipping, reset, gait, pause, resume } kind = step;
   std::string message;
 };
 
@@ -40,7 +40,8 @@ class FoxgloveWriter {
   /// while it acts, and the pen's trail (one entity per second, each kept 30 s). Call it for every
   /// frame, wanted or not: the trail is made of them. After a reset every entity is deleted.
   const std::string& ground_marks(const Frame& frame);
-  /// The events between the previous frame and `frame` (steps, a push starting, tipping, reset);
+  /// The events between the previous frame and `frame` (steps, a push starting, tipping, reset,
+  /// pause and resume);
   /// `tipping_reason` is asked only when the walk has just stopped.
   const std::vector<WalkEvent>& events(const Frame& frame, const std::function<std::string()>& tipping_reason);
 
@@ -48,6 +49,8 @@ class FoxgloveWriter {
   static std::string robot_description(const std::string& urdf);
   /// bopbop.Gait: `gait` walked from `step` on (GET /api/gait's shape).
   static std::string gait(const Solution& gait, long step, double time);
+  /// The event of `gait` taken at a step boundary.
+  static WalkEvent gait_taken(const Solution& gait);
   /// foxglove.Log of `event` at `frame`'s time.
   static std::string event(const WalkEvent& event, const Frame& frame);
 
@@ -67,7 +70,7 @@ class FoxgloveWriter {
   std::string marks_;
   std::vector<WalkEvent> events_;
   long last_index_ = -1, last_step_ = 0;  // of the previous frame (-1: none yet)
-  bool last_tipping_ = false, last_pushed_ = false;
+  bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false;
 };
 
 }  // namespace bopbop::api

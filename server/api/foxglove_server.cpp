@@ -264,9 +264,8 @@ void FoxgloveServer::publish_gait_if_taken(const Frame& frame) {
   walked_ = status.gait;
   const std::uint64_t time = foxglove_time(frame.time);
   hub_.publish(kGait, time, shared(FoxgloveWriter::gait(*walked_, frame.step, frame.time)), http::ChannelHub::latched);
-  const WalkEvent taken{WalkEvent::gait, "gait taken: step period " + std::to_string(walked_->gait.step_period) +
-                                             " s, step length " + std::to_string(walked_->gait.step_length) + " m"};
-  hub_.publish(kEvents, time, shared(FoxgloveWriter::event(taken, frame)), http::ChannelHub::kept);
+  hub_.publish(kEvents, time, shared(FoxgloveWriter::event(FoxgloveWriter::gait_taken(*walked_), frame)),
+               http::ChannelHub::kept);
 }
 
 }  // namespace bopbop::api

@@ -25,6 +25,7 @@ LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solutio
     : broadcast_(broadcast),
       director_(robot, gait, rates),
       writer_(robot.model),
+      recorder_(director_.rates().display),
       walked_(std::move(gait)),
       auto_reset_(auto_reset) {}
 
@@ -55,6 +56,7 @@ void LiveSimulation::on_frame(const Frame& frame) {
     last_walk_ = frame.walk;
   }
   reset_when_unwatched(frame);
+  recorder_.record(frame, walked_, [this] { return director_.status().tipping_reason; });
   // No client, no serialisation: the loop's cost does not depend on whether anyone watches.
   if (broadcast_.has_clients()) broadcast_.send_state(writer_.state(frame));
   if (frame_listener_) frame_listener_(frame);

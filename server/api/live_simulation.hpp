@@ -5,6 +5,7 @@
 #include "engine/director.hpp"
 #include "frame_json.hpp"
 #include "http/broadcast.hpp"
+#include "walk_recorder.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -50,6 +51,8 @@ class LiveSimulation {
   /// How long apply() waits for the loop.
   static constexpr std::chrono::seconds kTakeWithin{5};
   SimStatus status() const { return director_.status(); }
+  /// The ring of the last frames and the running recording (walk_recorder.hpp).
+  WalkRecorder& recorder() { return recorder_; }
   ProducerStats stats() const { return director_.stats(); }
   const DirectorRates& rates() const { return director_.rates(); }
 
@@ -75,6 +78,7 @@ class LiveSimulation {
   std::function<void(const Frame&)> frame_listener_;
   Director director_;
   FrameWriter writer_;
+  WalkRecorder recorder_;
   std::atomic<bool> stop_{false};
   std::thread loop_;
 

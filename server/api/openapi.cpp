@@ -232,6 +232,7 @@ json figures_schema() {
 }
 
 json other_schemas() {
+  const json kept_name = {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]{1,64}$"}};  // presets', recordings'
   json detail =
       object({{"code", {{"type", "string"}}}, {"message", {{"type", "string"}}}, {"field", {{"type", "string"}}}},
              {"code", "message"});
@@ -282,9 +283,27 @@ json other_schemas() {
        object({{"applied", {{"description", "the change, as asked (\"reset\" for a reset)"}}}, {"sim", ref("Sim")}})},
       {"Cancelled", object({{"id", {{"type", "string"}}}, {"cancel", {{"type", "boolean"}}}})},
       {"Stats", object({{"director", {{"type", "object"}}}, {"server", {{"type", "object"}}}})},
-      {"Preset",
-       object({{"name", {{"type", "string"}, {"pattern", "^[A-Za-z0-9_-]{1,64}$"}}}, {"gait", ref("GaitParameters")}})},
+      {"Preset", object({{"name", kept_name}, {"gait", ref("GaitParameters")}})},
       {"PresetList", object({{"presets", array_of(ref("Preset"))}})},
+      {"RecorderStart", strict({{"name", kept_name}}, {"name"})},
+      {"RecordingLast",
+       strict({{"name", kept_name}, {"last", ranged({0.1, WalkRecorder::kRingSeconds}, "s of display frames")}},
+              {"name", "last"})},
+      {"Recorder", object({{"recording", {{"type", "boolean"}}},
+                           {"name", {{"type", "string"}}},
+                           {"frames", {{"type", "integer"}, {"description", "frames recorded since the start"}}},
+                           {"ring_seconds", number("s of display frames the ring holds")},
+                           {"ring_frames", {{"type", "integer"}}},
+                           {"display_rate", number("Hz")}})},
+      {"Recording", object({{"name", kept_name},
+                            {"bytes", object({{"mcap", {{"type", "integer"}}}, {"csv", {{"type", "integer"}}}})},
+                            {"href", object({{"mcap", {{"type", "string"}}}, {"csv", {{"type", "string"}}}})},
+                            {"frames", {{"type", "integer"}, {"description", "when just kept"}}},
+                            {"start", number("s, simulated time of the first frame, when just kept")},
+                            {"end", number("s, simulated time of the last frame, when just kept")}})},
+      {"RecordingList", object({{"recordings", array_of(ref("Recording"))},
+                                {"max_recordings", {{"type", "integer"}}},
+                                {"max_bytes", {{"type", "integer"}}}})},
       {"Figures", figures_schema()},
       {"OpenApi", {{"type", "object"}}}};
 }
@@ -295,10 +314,14 @@ const std::map<int, const char*> kErrorMeaning = {
     {405, "wrong method"},
     {413, "body larger than 64 KiB"},
     {415, "body not sent as application/json"},
-    {409, "the change cannot be walked from the walk as it is (the reason is given); nothing changed"},
+    {409,
+     "in conflict with the state as it is (the reason is given): a gait change that would fall, a recording name "
+     "already kept, a recording already running or none running; nothing changed"},
     {422, "well-formed but infeasible: no periodic gait (the reason is given); nothing changed"},
     {401, "the server has an access token and the request did not carry it (Authorization: Bearer)"},
-    {429, "over a limit (solves waiting, sweeps or searches running, presets kept); Retry-After when it is temporary"},
+    {429,
+     "over a limit (solves waiting, sweeps or searches running, presets or recordings kept, bytes of recordings); "
+     "Retry-After when it is temporary"},
 };
 
 json path_parameters(const std::string& path) {

@@ -79,6 +79,15 @@ void get_preset(ApiContext& context, Call& call);
 void put_preset(ApiContext& context, Call& call);
 void delete_preset(ApiContext& context, Call& call);
 
+/// recordings of the live walk (recordings_resource.cpp)
+void get_recorder(ApiContext& context, Call& call);
+void post_recorder_start(ApiContext& context, Call& call);
+void post_recorder_stop(ApiContext& context, Call& call);
+void post_recording(ApiContext& context, Call& call);
+void list_recordings(ApiContext& context, Call& call);
+void get_recording(ApiContext& context, Call& call);
+void delete_recording(ApiContext& context, Call& call);
+
 /// the paper's figures (figures_resource.cpp)
 void get_figures(ApiContext& context, Call& call);
 

@@ -17,6 +17,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -90,6 +91,9 @@ struct Server {
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
+        recordings(std::filesystem::path(options.data) / "recordings", api_limits.recordings,
+                   api_limits.recording_bytes),
+        urdf(options.urdf),
         web(options.web),
         connections(options.max_connections),
         workers(robot, api_limits.solves_waiting,
@@ -102,6 +106,8 @@ struct Server {
                 sweeps,
                 optimizations,
                 presets,
+                recordings,
+                urdf,
                 api_limits,
                 workers,
                 figures,
@@ -154,6 +160,8 @@ struct Server {
   SweepJobs sweeps;
   OptimizationJobs optimizations;
   PresetStore presets;
+  RecordingStore recordings;
+  const std::string urdf;  // the robot's URDF text
   StaticFiles web;
   ConnectionLimit connections;
   net::thread_pool solvers{std::max(1u, std::thread::hardware_concurrency())};
@@ -280,7 +288,7 @@ SubcommandEntry serve_subcommand() {
             {"web", "DIR", "folder of the front end: the built page, or `web` (the source) for its unbundled modules",
              BOPBOP_DEFAULT_WEB},
             {"models", "DIR", "folder with bopbop.urdf and the human gait data", BOPBOP_DEFAULT_MODELS},
-            {"data", "DIR", "folder of the presets, created if missing",
+            {"data", "DIR", "folder of the presets and of the recordings (DIR/recordings), created if missing",
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
             {"threads", "N", "threads serving connections (1 to 64)", "one per core"},
