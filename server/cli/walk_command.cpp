@@ -1,10 +1,12 @@
 // `bopbop walk`: the live walk without a browser. The gait is solved, then the Director is ticked
 // (Director::tick, no wall clock: the output is as fast as the machine and the same on every run)
 // and every frame is written: CSV, one row per frame, or JSON Lines, the WebSocket's own messages
-// (a hello, then one state frame per line).
+// (a hello, then one state frame per line). --record FILE.mcap also writes the walk as the server
+// records it (api/recording_files.hpp), frame by frame.
 #include "subcommands.hpp"
 
 #include "api/frame_json.hpp"
+#include "api/recording_files.hpp"
 #include "engine/director.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +14,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <memory>
 
 namespace bopbop::cli {
 
@@ -20,6 +24,7 @@ namespace {
 struct WalkOptions {
   int steps = 4;
   std::string format;
+  std::string record;  // FILE.mcap, or empty
   GaitParameters gait;
   DirectorRates rates;
 };
@@ -28,6 +33,12 @@ WalkOptions walk_options(const Arguments& args) {
   WalkOptions o;
   o.steps = args.integer("steps", 1, 100000);
   o.format = args.text("format");
+  if (args.has("record")) {
+    o.record = args.text("record");
+    const std::string ext = ".mcap";
+    if (o.record.size() <= ext.size() || o.record.compare(o.record.size() - ext.size(), ext.size(), ext) != 0)
+      throw UsageError("--record must name a FILE.mcap, got '" + o.record + "'");
+  }
   if (o.format != "csv" && o.format != "json") throw UsageError("--format must be csv or json, got '" + o.format + "'");
   o.gait = gait_from_flags(args);
   o.rates.display = args.number("rate-display", DirectorRates::kDisplay, "Hz");
@@ -84,13 +95,42 @@ class JsonFrames {
   std::ostream& out_;
 };
 
+// --record: the MCAP file of the server's recordings, written as the frames come.
+class McapFrames {
+ public:
+  McapFrames(const Robot& robot, const WalkOptions& o, const std::string& models) : file_(o.record, std::ios::binary) {
+    if (!file_) throw UsageError("--record: cannot write " + o.record);
+    std::ifstream in(models + "/bopbop.urdf");
+    if (!in) throw UsageError("--models: cannot read " + models + "/bopbop.urdf");
+    urdf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    writer_ = std::make_unique<api::McapRecordingWriter>(robot.model, urdf_, o.rates.display, file_);
+  }
+  void write(const Frame& f, const Director& director) {
+    if (!frame_.gait || f.step != frame_.frame.step || f.tipping) {
+      const SimStatus status = director.status();  // at a step boundary, or the walk stopped
+      frame_.gait = status.gait;
+      frame_.tipping_reason = status.tipping_reason;
+    }
+    frame_.frame = f;
+    writer_->add(frame_);
+  }
+  void finish() { writer_->finish(); }
+
+ private:
+  std::ofstream file_;
+  std::string urdf_;
+  std::unique_ptr<api::McapRecordingWriter> writer_;
+  api::RecordedFrame frame_;
+};
+
 // Ticks until the walk has made `steps` steps (frames of steps 0 to steps - 1 are written) or tips.
 template <class Writer>
-bool walk(Director& director, int steps, Writer& writer) {
+bool walk(Director& director, int steps, Writer& writer, McapFrames* record) {
   for (;;) {
     const Frame& f = director.tick();
     if (f.step >= steps) return true;
     writer.write(f);
+    if (record) record->write(f, director);
     if (f.tipping) return false;
   }
 }
@@ -112,15 +152,18 @@ int run_walk(const Arguments& args) {
   Output output(args);
   std::ostream& out = output.stream();
   Director director(robot, gait, o.rates);
+  std::unique_ptr<McapFrames> record;
+  if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o, args.text("models"));
   bool walked;
   if (o.format == "csv") {
     CsvFrames writer(robot.model, o, out);
-    walked = walk(director, o.steps, writer);
+    walked = walk(director, o.steps, writer, record.get());
   } else {
     JsonFrames writer(robot.model, o.rates, out);
-    walked = walk(director, o.steps, writer);
+    walked = walk(director, o.steps, writer, record.get());
   }
   out.flush();
+  if (record) record->finish();
   if (walked) return kExitOk;
   std::cerr << "bopbop walk: the robot tipped: " << director.status().tipping_reason << "\n";
   return kExitTipped;
@@ -142,6 +185,8 @@ SubcommandEntry walk_subcommand() {
         {"rate-motion", "HZ", ranged("forward-dynamics steps per simulated second", DirectorRates::kMotion), "1000"},
         {"rate-world", "HZ", ranged("BopBop World's cycles per simulated second", DirectorRates::kWorld), "100"},
         kOutFlag,
+        {"record", "FILE.mcap", "also write the walk there as MCAP, as the server records it (docs/api.md, Recordings)",
+         ""},
         kModelsFlag}},
       run_walk};
 }
