@@ -10,3 +10,8 @@ endforeach()
 # tests/api/foxglove's lockfile), compared with /ws's frames (docs/foxglove.md).
 add_test(NAME api_foxglove COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/run.sh $<TARGET_FILE:bopbop>)
 set_tests_properties(api_foxglove PROPERTIES TIMEOUT 300)
+
+# Recordings (bopbop walk --record, /api/recorder, /api/recordings) read back by Foxglove's own
+# MCAP reader (@mcap/core, pinned in tests/api/mcap's lockfile), and their durability under SIGKILL.
+add_test(NAME api_mcap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap/run.sh $<TARGET_FILE:bopbop>)
+set_tests_properties(api_mcap PROPERTIES TIMEOUT 300)

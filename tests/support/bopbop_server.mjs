@@ -47,6 +47,10 @@ export async function startServer({ binary, web, port = 0, data, extra = [] }) {
     port: Number(new URL(url).port),
     dataDir,
     log: () => log,
+    kill(signal) {
+      child.kill(signal);
+      return exited;
+    },
     async stop() {
       if (child.exitCode === null) child.kill('SIGTERM');
       const timer = setTimeout(() => child.kill('SIGKILL'), 5000);
