@@ -16,3 +16,9 @@ add_executable(bench_online bench_online.cpp)
 target_link_libraries(bench_online PRIVATE bopbop_engine benchmark::benchmark bopbop_warnings)
 target_compile_definitions(bench_online PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 target_include_directories(bench_online PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# Recording: its cost to the Director's loop, and writing 60 s as MCAP (docs/performance.md, "Recordings").
+add_executable(bench_record bench_record.cpp)
+target_link_libraries(bench_record PRIVATE bopbop_api benchmark::benchmark bopbop_warnings)
+target_compile_definitions(bench_record PRIVATE BOPBOP_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(bench_record PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -27,12 +27,20 @@ enum Opcode : std::uint8_t {
   kDataEnd = 0x0F,
 };
 
+// `value` appended to `bytes` little-endian (the specification's fixed-width types).
+template <class T>
+void append_uint(std::string& bytes, T value) {
+  char le[sizeof(T)];
+  for (std::size_t i = 0; i < sizeof(T); ++i) le[i] = static_cast<char>((value >> (8 * i)) & 0xFF);
+  bytes.append(le, sizeof(T));
+}
+
 // Little-endian fields appended to a record's content (the specification's Serialization).
 class Fields {
  public:
   template <class T>
   Fields& uint(T value) {
-    for (std::size_t i = 0; i < sizeof(T); ++i) bytes_.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+    append_uint(bytes_, value);
     return *this;
   }
   Fields& u8(std::uint8_t v) { return uint(v); }
@@ -95,6 +103,7 @@ std::uint32_t crc32(std::string_view bytes, std::uint32_t crc) {
 
 McapWriter::McapWriter(std::ostream& out, std::string_view profile, std::string_view library, std::size_t chunk_size)
     : out_(out), chunk_size_(chunk_size) {
+  chunk_.reserve(chunk_size_ + chunk_size_ / 4);  // kept across chunks: clear() keeps the capacity
   write(kMagic);
   Fields header;
   header.text(profile).text(library);
@@ -131,9 +140,13 @@ void McapWriter::add_message(std::uint16_t channel, std::uint32_t sequence, std:
   chunk_start_ = first_in_chunk ? log_time : std::min(chunk_start_, log_time);
   chunk_end_ = first_in_chunk ? log_time : std::max(chunk_end_, log_time);
   chunk_messages_[channel].emplace_back(log_time, chunk_.size());
-  Fields head;  // the record's opcode, length and fixed fields; the data is appended as it is
-  head.u8(kMessage).u64(2 + 4 + 8 + 8 + data.size()).u16(channel).u32(sequence).u64(log_time).u64(publish_time);
-  chunk_ += head.bytes();
+  // The record's opcode, length and fixed fields straight into the chunk, then the data as it is.
+  append_uint(chunk_, static_cast<std::uint8_t>(kMessage));
+  append_uint(chunk_, static_cast<std::uint64_t>(2 + 4 + 8 + 8 + data.size()));
+  append_uint(chunk_, channel);
+  append_uint(chunk_, sequence);
+  append_uint(chunk_, log_time);
+  append_uint(chunk_, publish_time);
   chunk_.append(data);
   start_time_ = message_count_ == 0 ? log_time : std::min(start_time_, log_time);
   end_time_ = message_count_ == 0 ? log_time : std::max(end_time_, log_time);
