@@ -66,6 +66,18 @@ curl -fsS "$U/api/presets"; echo
 curl -fsS "$U/api/presets/brisk"; echo
 curl -fsS -X DELETE "$U/api/presets/brisk" -w '%{http_code}\n'
 
+say "recordings of the live walk: start and stop, or the last N seconds of the ring; MCAP and CSV"
+curl -fsS -X POST "$U/api/recorder/start" -H "$J" -d '{"name": "first-walk"}'; echo
+sleep 1
+curl -fsS -X POST "$U/api/recorder/stop"; echo
+curl -fsS -X POST "$U/api/recordings" -H "$J" -d '{"name": "last-ten", "last": 10}'; echo
+curl -fsS "$U/api/recorder"; echo
+curl -fsS "$U/api/recordings"; echo
+curl -fsS "$U/api/recordings/first-walk" -o "$out/first-walk.mcap" && echo "mcap: $(wc -c < "$out/first-walk.mcap") bytes"
+curl -fsS "$U/api/recordings/first-walk?format=csv" -o "$out/first-walk.csv" && echo "recording csv: $(wc -l < "$out/first-walk.csv") lines"
+curl -fsS -X DELETE "$U/api/recordings/first-walk" -w '%{http_code}\n'
+curl -fsS -X DELETE "$U/api/recordings/last-ten" -w '%{http_code}\n'
+
 say "the paper's Figures 4 to 7 as data (figures.json): solved once, then from the cache; 304 with its ETag"
 curl -fsS "$U/api/figures" -D "$out/figures.headers" -o "$out/figures.json"
 echo "figures: $(field '["figures"].__len__()' < "$out/figures.json") figures"
