@@ -1,5 +1,6 @@
 // Recording benchmarks (numbers in docs/performance.md, "Recordings"):
-//   build/release/bench/bench_record --benchmark_min_time=1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+//   build/release/bench/bench_record --benchmark_min_time=1 --benchmark_repetitions=3
+//   --benchmark_report_aggregates_only=true
 // What recording costs the Director's loop (the frame kept in the ring, on its thread), against a
 // whole tick; and writing 60 s of frames as MCAP (and CSV), which runs on a worker.
 #include "api/recording_files.hpp"
@@ -68,7 +69,8 @@ BENCHMARK(BM_DirectorTick)->Unit(benchmark::kMicrosecond);
 void BM_RecordFrame(benchmark::State& state) {
   const api::Recording frames = walk_for(2.0);
   api::WalkRecorder recorder(kDisplay);
-  for (std::size_t k = 0; k < recorder.capacity(); ++k) recorder.record(frames[k % frames.size()].frame, gait(), kNoReason);
+  for (std::size_t k = 0; k < recorder.capacity(); ++k)
+    recorder.record(frames[k % frames.size()].frame, gait(), kNoReason);
   std::size_t k = 0;
   for (auto _ : state) recorder.record(frames[k++ % frames.size()].frame, gait(), kNoReason);
 }
@@ -85,7 +87,8 @@ void BM_WriteMcap60s(benchmark::State& state) {
     for (const api::RecordedFrame& frame : frames) writer.add(frame);
     writer.finish();
   }
-  state.counters["MB"] = static_cast<double>(api::write_recording(frames, robot().model, urdf(), kDisplay).mcap.size()) / 1e6;
+  state.counters["MB"] =
+      static_cast<double>(api::write_recording(frames, robot().model, urdf(), kDisplay).mcap.size()) / 1e6;
 }
 BENCHMARK(BM_WriteMcap60s)->Unit(benchmark::kMillisecond);
 

@@ -51,8 +51,8 @@ std::vector<RecordingInfo> RecordingStore::list() const {
 void RecordingStore::check_new_locked(const std::string& name) const {
   check_name(name);
   if (fs::exists(file_of(name, Format::mcap)))
-    throw http::ApiError(409, "recording_exists", "a recording '" + name + "' is kept; delete it or choose another name",
-                         "name");
+    throw http::ApiError(409, "recording_exists",
+                         "a recording '" + name + "' is kept; delete it or choose another name", "name");
   if (list().size() >= max_count_)
     throw http::ApiError(429, "too_many_recordings",
                          "at most " + std::to_string(max_count_) + " recordings are kept; delete one first");

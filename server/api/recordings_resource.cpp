@@ -14,9 +14,10 @@ using nlohmann::json;
 namespace {
 
 json info_json(const RecordingInfo& info) {
-  return {{"name", info.name},
-          {"bytes", {{"mcap", info.mcap_bytes}, {"csv", info.csv_bytes}}},
-          {"href", {{"mcap", "/api/recordings/" + info.name}, {"csv", "/api/recordings/" + info.name + "?format=csv"}}}};
+  return {
+      {"name", info.name},
+      {"bytes", {{"mcap", info.mcap_bytes}, {"csv", info.csv_bytes}}},
+      {"href", {{"mcap", "/api/recordings/" + info.name}, {"csv", "/api/recordings/" + info.name + "?format=csv"}}}};
 }
 
 json recorder_json(const WalkRecorder& recorder) {

@@ -135,7 +135,8 @@ void McapWriter::add_channel(const McapChannel& channel) {
 void McapWriter::add_message(std::uint16_t channel, std::uint32_t sequence, std::uint64_t log_time,
                              std::uint64_t publish_time, std::string_view data) {
   if (finished_) throw std::logic_error("MCAP message after finish()");
-  if (!channels_.count(channel)) throw std::invalid_argument("MCAP message on unknown channel " + std::to_string(channel));
+  if (!channels_.count(channel))
+    throw std::invalid_argument("MCAP message on unknown channel " + std::to_string(channel));
   const bool first_in_chunk = chunk_messages_.empty();
   chunk_start_ = first_in_chunk ? log_time : std::min(chunk_start_, log_time);
   chunk_end_ = first_in_chunk ? log_time : std::max(chunk_end_, log_time);
