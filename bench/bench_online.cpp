@@ -14,14 +14,7 @@ namespace {
 using test_support::robot;
 
 // The reference gait, sampled at the 1 kHz motion rate.
-const std::shared_ptr<const Solution>& gait() {
-  static const std::shared_ptr<const Solution> g = [] {
-    SolveOptions options;
-    options.rate = 1000.0;
-    return std::make_shared<const Solution>(solve_gait(robot().model, robot().human, GaitParameters{}, options));
-  }();
-  return g;
-}
+const std::shared_ptr<const Solution>& gait() { return test_support::reference_gait(); }
 
 // One evaluation of H q̈ = P - h with the foot held: frames, composite H and h, Cholesky, solve.
 void BM_ForwardDynamics(benchmark::State& state) {

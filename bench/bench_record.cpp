@@ -20,14 +20,8 @@ namespace {
 
 using test_support::robot;
 
-const std::shared_ptr<const Solution>& gait() {
-  static const std::shared_ptr<const Solution> g = [] {
-    SolveOptions options;
-    options.rate = 1000.0;
-    return std::make_shared<const Solution>(solve_gait(robot().model, robot().human, GaitParameters{}, options));
-  }();
-  return g;
-}
+// The reference gait, sampled at the 1 kHz motion rate.
+const std::shared_ptr<const Solution>& gait() { return test_support::reference_gait(); }
 
 const std::string& urdf() {
   static const std::string text = [] {

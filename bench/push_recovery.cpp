@@ -23,15 +23,7 @@ constexpr int kPushStep = 2;                            // the push comes during
 constexpr int kStepsAfter = 4;                          // and four more are walked
 constexpr DirectorRates kRates{1000.0, 1000.0, 100.0};  // 1 ms ticks: the push starts to the millisecond
 
-const std::shared_ptr<const Solution>& reference_gait() {
-  static const auto gait = [] {
-    SolveOptions options;
-    options.rate = 1000.0;  // samples at the motion rate (docs/online.md)
-    return std::make_shared<const Solution>(
-        solve_gait(test_support::robot().model, test_support::robot().human, GaitParameters{}, options));
-  }();
-  return gait;
-}
+using test_support::reference_gait;
 
 // Whether the walk survives `force` (N, world) for kDuration from `phase` of the push step.
 bool recovers(Control control, const Vec3& force, double phase) {

@@ -69,8 +69,7 @@ CsvRecordingWriter::CsvRecordingWriter(const Model& model, double display_rate, 
        << "# world frame: x forward, y left, z up; m, rad, rad/s, rad/s^2, N m, W; link orientations are unit"
           " quaternions qw qx qy qz\n";
   write_samples_csv_columns(model, out_);
-  for (const Link& l : model.links)
-    for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out_ << "," << l.name << ":" << c;
+  write_link_pose_columns(model, out_);
   out_ << "\n";
 }
 
@@ -82,11 +81,20 @@ void CsvRecordingWriter::add(const RecordedFrame& recorded) {
   out_ << "," << f.zmp[0] << "," << f.zmp[1];
   for (double v : f.com) out_ << "," << v;
   for (double v : f.pen) out_ << "," << v;
-  for (const LinkPose& p : f.links) {
-    for (double v : p.position) out_ << "," << v;
-    for (double v : p.orientation) out_ << "," << v;
-  }
+  write_link_poses(f, out_);
   out_ << "\n";
+}
+
+void write_link_pose_columns(const Model& model, std::ostream& out) {
+  for (const Link& l : model.links)
+    for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out << "," << l.name << ":" << c;
+}
+
+void write_link_poses(const Frame& frame, std::ostream& out) {
+  for (const LinkPose& p : frame.links) {
+    for (double v : p.position) out << "," << v;
+    for (double v : p.orientation) out << "," << v;
+  }
 }
 
 RecordingFiles write_recording(const Recording& recording, const Model& model, const std::string& urdf,

@@ -27,8 +27,7 @@ std::uintmax_t size_or_zero(const fs::path& file) {
 
 RecordingStore::RecordingStore(const fs::path& folder, std::size_t max_recordings, std::uintmax_t max_bytes)
     : folder_(fs::absolute(folder).lexically_normal()), max_count_(max_recordings), max_bytes_(max_bytes) {
-  create_durably(folder_);
-  remove_temporaries(folder_);
+  if (fs::exists(folder_)) remove_temporaries(folder_);  // made by the first recording kept
 }
 
 void RecordingStore::check_name(const std::string& name) { check_file_name(name, "recording"); }
@@ -39,6 +38,7 @@ fs::path RecordingStore::file_of(const std::string& name, Format format) const {
 
 std::vector<RecordingInfo> RecordingStore::list() const {
   std::vector<RecordingInfo> kept;
+  if (!fs::exists(folder_)) return kept;
   for (const auto& entry : fs::directory_iterator(folder_)) {
     if (!is_kept_file(entry, kMcap)) continue;
     const std::string name = entry.path().stem().string();
@@ -83,6 +83,7 @@ RecordingInfo RecordingStore::put(const std::string& name, const RecordingFiles&
         << "); delete one first";
     throw http::ApiError(429, "recordings_too_large", out.str());
   }
+  create_durably(folder_);
   write_atomically(file_of(name, Format::csv), files.csv);
   write_atomically(file_of(name, Format::mcap), files.mcap);  // last: the recording is kept from here on
   return {name, files.mcap.size(), files.csv.size()};

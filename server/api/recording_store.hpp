@@ -28,9 +28,9 @@ class RecordingStore {
   /// The two files a recording is kept in.
   enum class Format { mcap, csv };
 
-  /// Creates `folder` if missing and removes a killed server's temporary files; at most
-  /// `max_recordings` recordings of `max_bytes` bytes in all (both files counted).
-  /// @throws std::filesystem::filesystem_error when the folder cannot be made.
+  /// Removes a killed server's temporary files from `folder` (made, durably, by the first
+  /// recording kept); at most `max_recordings` recordings of `max_bytes` bytes in all (both
+  /// files counted). @throws std::filesystem::filesystem_error when the folder cannot be read.
   RecordingStore(const std::filesystem::path& folder, std::size_t max_recordings, std::uintmax_t max_bytes);
 
   /// 1 to 64 of A-Z a-z 0-9 _ -. @throws ApiError 400 naming "name" otherwise.

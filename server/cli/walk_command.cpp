@@ -60,8 +60,7 @@ class CsvFrames {
     out_ << "index,time,step,support,tipping,power,zmp_x,zmp_y,zmp_z,com_x,com_y,com_z,pen_x,pen_y,pen_z";
     for (const Joint& j : model.joints) out_ << ",q:" << j.name;
     for (const Joint& j : model.joints) out_ << ",power:" << j.name;
-    for (const Link& l : model.links)
-      for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) out_ << "," << l.name << ":" << c;
+    api::write_link_pose_columns(model, out_);
     out_ << "\n";
   }
   void write(const Frame& f) {
@@ -71,10 +70,7 @@ class CsvFrames {
       for (double x : *v) out_ << "," << x;
     for (double x : f.q) out_ << "," << x;
     for (double x : f.joint_power) out_ << "," << x;
-    for (const LinkPose& p : f.links) {
-      for (double x : p.position) out_ << "," << x;
-      for (double x : p.orientation) out_ << "," << x;
-    }
+    api::write_link_poses(f, out_);
     out_ << "\n";
   }
 

@@ -128,8 +128,7 @@ class PresetDurability(unittest.TestCase):
             status, body = server.json("GET", "/api/presets/" + name)
             self.assertEqual((status, body["gait"] if status == 200 else None), (200 if gait else 404, gait),
                              "%s, %s" % (when, name))
-        files = [f for f in os.listdir(self.data) if os.path.isfile(os.path.join(self.data, f))]  # not recordings/
-        self.assertEqual(sorted(files), sorted(name + ".json" for name in present), when)
+        self.assertEqual(sorted(os.listdir(self.data)), sorted(name + ".json" for name in present), when)
         for name, gait in present.items():
             with open(os.path.join(self.data, name + ".json")) as f:
                 self.assertEqual(json.load(f), gait, "%s: the file of %s" % (when, name))
