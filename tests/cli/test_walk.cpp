@@ -121,8 +121,9 @@ TEST(Walk, JsonIsTheWebSocketsHelloThenStateFrames) {
 TEST(Walk, HelpListsEveryFlagWithUnitsAndDefaults) {
   const Outcome r = run("walk --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* flag : {"--steps N", "--format csv|json", "--period S", "--length M", "--zmp FILE.json",
-                           "--rate-display HZ", "--rate-motion HZ", "--rate-world HZ", "--out FILE", "--models DIR"})
+  for (const char* flag :
+       {"--steps N", "--format csv|json", "--period S", "--length M", "--zmp FILE.json", "--rate-display HZ",
+        "--rate-motion HZ", "--rate-world HZ", "--out FILE", "--record FILE.mcap", "--models DIR"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.out.find("(default: 1000)"), std::string::npos);
   EXPECT_NE(r.out.find("seconds"), std::string::npos);
@@ -130,7 +131,8 @@ TEST(Walk, HelpListsEveryFlagWithUnitsAndDefaults) {
 
 TEST(Walk, BadArgumentsExitTwoWithOneLine) {
   for (const char* args : {"walk --steps 0", "walk --steps 2.5", "walk --format xml", "walk --rate-motion 50",
-                           "walk --period 3", "walk --colour red", "walk --out /nonexistent/dir/file.csv"}) {
+                           "walk --period 3", "walk --colour red", "walk --out /nonexistent/dir/file.csv",
+                           "walk --record walk.csv", "walk --record /nonexistent/dir/walk.mcap"}) {
     const Outcome r = run(args, true);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
