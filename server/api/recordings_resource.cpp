@@ -34,7 +34,7 @@ json recorder_json(const WalkRecorder& recorder) {
 }
 
 // The frames' files written and kept on a worker (JSON and fsyncs: tens of milliseconds).
-void keep(ApiContext& context, Call& call, std::string name, Recording recording) {
+void keep(ApiContext& context, Call& call, const std::string& name, Recording recording) {
   auto frames = std::make_shared<Recording>(std::move(recording));
   context.workers.run(call.request, call.respond, [&context, name, frames] {
     const RecordingFiles files =
@@ -72,7 +72,7 @@ void post_recorder_start(ApiContext& context, Call& call) {
 
 void post_recorder_stop(ApiContext& context, Call& call) {
   auto [name, recording] = context.live.recorder().stop();
-  keep(context, call, std::move(name), std::move(recording));
+  keep(context, call, name, std::move(recording));
 }
 
 void post_recording(ApiContext& context, Call& call) {
