@@ -46,7 +46,7 @@ const std::function<std::string()> kNoReason = [] { return std::string(); };
 // A Director tick as the server runs it when recording: the tick, then the frame kept in the ring.
 void BM_DirectorTickRecorded(benchmark::State& state) {
   Director d(robot(), gait());
-  api::WalkRecorder recorder(kDisplay);
+  api::WalkRecorder recorder(kDisplay, robot().model.links.size());
   for (auto _ : state) recorder.record(d.tick(), gait(), kNoReason);
   state.SetLabel("display 60, motion 1000, world 100 Hz, the ring filled (7200 frames)");
 }
@@ -62,7 +62,7 @@ BENCHMARK(BM_DirectorTick)->Unit(benchmark::kMicrosecond);
 // The recorder's part alone: one frame kept in a full ring (the slot's vectors reused).
 void BM_RecordFrame(benchmark::State& state) {
   const api::Recording frames = walk_for(2.0);
-  api::WalkRecorder recorder(kDisplay);
+  api::WalkRecorder recorder(kDisplay, robot().model.links.size());
   for (std::size_t k = 0; k < recorder.capacity(); ++k)
     recorder.record(frames[k % frames.size()].frame, gait(), kNoReason);
   std::size_t k = 0;

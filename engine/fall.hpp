@@ -77,7 +77,7 @@ class Topple {
   const Model& model_;
   const World& world_;
   std::vector<Pose> start_;  // the links' world poses when it tipped
-  Vec3 point_, axis_;  // E and u: a positive θ turns the robot outwards
+  Vec3 point_, axis_;        // E and u: a positive θ turns the robot outwards
   Vec3 com_start_;
   std::vector<bool> falls_;  // by link: may meet the ground
   double inertia_ = 0.0;     // kg m^2, about the edge

@@ -25,7 +25,7 @@ LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solutio
     : broadcast_(broadcast),
       director_(robot, gait, rates),
       writer_(robot.model),
-      recorder_(director_.rates().display),
+      recorder_(director_.rates().display, robot.model.links.size()),
       walked_(std::move(gait)),
       auto_reset_(auto_reset) {}
 

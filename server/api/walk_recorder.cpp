@@ -7,9 +7,24 @@
 
 namespace bopbop::api {
 
-WalkRecorder::WalkRecorder(double display_rate)
-    : display_rate_(display_rate), capacity_(static_cast<std::size_t>(std::ceil(kRingSeconds * display_rate))) {
-  ring_.reserve(capacity_);
+namespace {
+
+// What a recording says of a gait (its parameters, summary and support foot), without the samples.
+std::shared_ptr<const Solution> slim(const Solution& solution) {
+  auto kept = std::make_shared<Solution>();
+  kept->gait = solution.gait;
+  kept->summary = solution.summary;
+  kept->support = solution.support;
+  return kept;
+}
+
+}  // namespace
+
+WalkRecorder::WalkRecorder(double display_rate, std::size_t links)
+    : display_rate_(display_rate),
+      capacity_(static_cast<std::size_t>(std::ceil(kRingSeconds * display_rate))),
+      ring_(capacity_) {
+  for (RecordedFrame& slot : ring_) slot.frame.links.resize(links);
 }
 
 void WalkRecorder::record(const Frame& frame, const std::shared_ptr<const Solution>& gait,
@@ -20,17 +35,20 @@ void WalkRecorder::record(const Frame& frame, const std::shared_ptr<const Soluti
   last_tipping_ = frame.tipping;
   if (repeated) return;
   std::string reason = tips ? tipping_reason() : std::string();
+  if (gait != walked_) {  // a gait change: the only time record() allocates
+    walked_ = gait;
+    kept_ = gait ? slim(*gait) : nullptr;
+  }
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (ring_.size() < capacity_) ring_.emplace_back();
   RecordedFrame& slot = ring_[static_cast<std::size_t>(recorded_) % capacity_];
   slot.frame = frame;  // the slot's vectors are reused: no allocation once the ring is full
-  slot.gait = gait;
+  slot.gait = kept_;
   slot.tipping_reason = std::move(reason);
   ++recorded_;
 }
 
 Recording WalkRecorder::newest(std::size_t count) const {
-  count = std::min({count, ring_.size(), static_cast<std::size_t>(recorded_)});
+  count = std::min({count, capacity_, static_cast<std::size_t>(recorded_)});
   Recording frames;
   frames.reserve(count);
   for (long i = recorded_ - static_cast<long>(count); i < recorded_; ++i)

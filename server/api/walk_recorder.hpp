@@ -18,7 +18,7 @@ namespace bopbop::api {
 /// One recorded frame and what the frame alone does not say.
 struct RecordedFrame {
   Frame frame;
-  std::shared_ptr<const Solution> gait;  // the gait walked at this frame
+  std::shared_ptr<const Solution> gait;  // the gait walked at this frame: its parameters, summary and support foot only
   std::string tipping_reason;            // why it tips, on the frame the walk stopped ("" otherwise)
 };
 
@@ -30,8 +30,9 @@ class WalkRecorder {
   /// Display seconds (frames / display rate) the ring holds: 120 s is 7200 frames at 60 Hz.
   static constexpr double kRingSeconds = 120.0;
 
-  /// A ring of kRingSeconds × `display_rate` (Hz) frames.
-  explicit WalkRecorder(double display_rate);
+  /// A ring of kRingSeconds × `display_rate` (Hz) frames of `links` link poses each, allocated
+  /// and written here, so that its memory is taken at the start and record() allocates nothing.
+  WalkRecorder(double display_rate, std::size_t links);
 
   /// The Director's thread, every frame. While paused only the first paused frame is kept (the
   /// others repeat it). `tipping_reason` is asked only when the walk has just stopped.
@@ -62,9 +63,12 @@ class WalkRecorder {
   const double display_rate_;
   const std::size_t capacity_;
   mutable std::mutex mutex_;  // the Director's record() against a reader's copy
-  std::vector<RecordedFrame> ring_;
+  std::vector<RecordedFrame> ring_;  // capacity_ slots
   long recorded_ = 0;  // frames recorded since the start; ring_[(recorded_ - 1) % capacity_] is the newest
   bool last_paused_ = false, last_tipping_ = false;
+  // The gait record() was last given, and the copy of it the ring keeps: without its samples, so
+  // that the gaits of 120 s of changes cost kilobytes, not the solved steps' samples.
+  std::shared_ptr<const Solution> walked_, kept_;
   std::optional<std::string> name_;  // of the running recording
   long started_at_ = 0;              // recorded_ when it started
 };

@@ -1,5 +1,6 @@
-// ESLint for the front end (web/) and its browser tests (tests/web/). From the repository root:
-//   npx --prefix tests/web eslint --config tests/web/eslint.config.js --max-warnings 0 web tests/web
+// ESLint for the front end (web/), its browser tests (tests/web/) and the other Node.js tests
+// (tests/api/, tests/support/). From the repository root:
+//   npx --prefix tests/web eslint --config tests/web/eslint.config.js --max-warnings 0 web tests/web tests/api tests/support
 // once tests/web's packages are installed from its lockfile (`npm ci --prefix tests/web`, or any
 // run of tests/web/run.sh). The patterns below are relative to the repository root (`basePath`),
 // not to wherever ESLint is started or finds this file.
@@ -47,6 +48,14 @@ export default [
         ...Object.fromEntries(['document', 'innerWidth', 'innerHeight', 'devicePixelRatio', 'createImageBitmap', 'OffscreenCanvas'].map((name) => [name, 'readonly'])),
       },
     },
+    rules,
+  },
+  {
+    // The Node.js tests of the server's other endpoints (Foxglove, MCAP recordings) and their
+    // shared helpers.
+    basePath: root,
+    files: ['tests/api/**/*.mjs', 'tests/support/**/*.mjs'],
+    languageOptions: { ecmaVersion: 'latest', sourceType: 'module', globals: globals.node },
     rules,
   },
 ];

@@ -83,14 +83,6 @@ function stepDurations(events, from) {
   return starts.slice(1).map((t, i) => t - starts[i]);
 }
 
-// The status messages of `session` that arrive while `action` runs and for a moment after it.
-async function statusesDuring(session, action, { count = 1 } = {}) {
-  const first = session.statuses.length;
-  await action();
-  await until(() => session.statuses.length >= first + count, { message: 'a status message' });
-  return session.statuses.slice(first);
-}
-
 // Sends setParameters with an id and resolves with the parameterValues that answer it.
 async function setParameters(session, parameters) {
   const id = `set-${Math.random()}`;
