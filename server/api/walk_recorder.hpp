@@ -62,7 +62,7 @@ class WalkRecorder {
 
   const double display_rate_;
   const std::size_t capacity_;
-  mutable std::mutex mutex_;  // the Director's record() against a reader's copy
+  mutable std::mutex mutex_;         // the Director's record() against a reader's copy
   std::vector<RecordedFrame> ring_;  // capacity_ slots
   long recorded_ = 0;  // frames recorded since the start; ring_[(recorded_ - 1) % capacity_] is the newest
   bool last_paused_ = false, last_tipping_ = false;
