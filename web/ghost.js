@@ -4,7 +4,7 @@
 // robot's current support foot, mirrored in y when that is the left foot. The page draws the
 // server's points as they are; it computes nothing of the gait.
 import * as THREE from 'three';
-import { colour } from './marks.js';
+import { colour, overlay } from './marks.js';
 
 const MAX_POINTS = 256;  // samples per trace kept: a 1.2 s step at 60 Hz is 73, and `rate` may be higher
 const LIFT = 0.0015;     // m above the ground: over the live marks' 1.2 mm, under nothing else
@@ -17,7 +17,7 @@ function makeTrace(hex) {
   const geometry = new THREE.BufferGeometry().setAttribute('position', attribute);
   geometry.setDrawRange(0, 0);
   // Seen through the robot and the sole, as the live marks are: the ghost lies where the robot stands.
-  const material = new THREE.LineBasicMaterial({ color: hex, transparent: true, opacity: 0.7, depthTest: false, depthWrite: false });
+  const material = overlay(new THREE.LineBasicMaterial({ color: hex, opacity: 0.7, depthWrite: false }));
   const line = new THREE.Line(geometry, material);
   line.frustumCulled = false;  // its bounding sphere would have to be recomputed per answer
   line.renderOrder = 12;       // over the live marks it is compared with

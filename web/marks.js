@@ -11,8 +11,8 @@ const LIFT = 0.0012;       // m above the ground, so the marks do not flicker wi
 // Shared with the preview's ghost (ghost.js), which draws the same quantities of a candidate gait.
 export const colour = { zmp: 0xe0332b, com: 0x1f6fe0, pen: 0x8a2be2, schedule: 0xe89a00, print: 0x6b7280, support: 0x1e8a4c };
 
-// Marks on the sole must show through the foot that stands on them.
-function overlay(material) {
+// Marks on the sole must show through the foot that stands on them (and the preview's ghost with them).
+export function overlay(material) {
   material.depthTest = false;
   material.transparent = true;
   return material;

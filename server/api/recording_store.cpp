@@ -48,19 +48,19 @@ std::vector<RecordingInfo> RecordingStore::list() const {
   return kept;
 }
 
-void RecordingStore::check_new_locked(const std::string& name) const {
+void RecordingStore::check_new_locked(const std::string& name, const std::vector<RecordingInfo>& kept) const {
   check_name(name);
   if (fs::exists(file_of(name, Format::mcap)))
     throw http::ApiError(409, "recording_exists",
                          "a recording '" + name + "' is kept; delete it or choose another name", "name");
-  if (list().size() >= max_count_)
+  if (kept.size() >= max_count_)
     throw http::ApiError(429, "too_many_recordings",
                          "at most " + std::to_string(max_count_) + " recordings are kept; delete one first");
 }
 
 void RecordingStore::check_new(const std::string& name) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  check_new_locked(name);
+  check_new_locked(name, list());
 }
 
 std::optional<std::string> RecordingStore::read(const std::string& name, Format format) const {
@@ -73,9 +73,10 @@ std::optional<std::string> RecordingStore::read(const std::string& name, Format 
 
 RecordingInfo RecordingStore::put(const std::string& name, const RecordingFiles& files) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  check_new_locked(name);
+  const std::vector<RecordingInfo> listed = list();
+  check_new_locked(name, listed);
   std::uintmax_t kept = 0;
-  for (const RecordingInfo& info : list()) kept += info.mcap_bytes + info.csv_bytes;
+  for (const RecordingInfo& info : listed) kept += info.mcap_bytes + info.csv_bytes;
   const std::uintmax_t size = files.mcap.size() + files.csv.size();
   if (kept + size > max_bytes_) {
     std::ostringstream out;

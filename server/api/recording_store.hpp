@@ -54,7 +54,7 @@ class RecordingStore {
 
  private:
   std::filesystem::path file_of(const std::string& name, Format format) const;
-  void check_new_locked(const std::string& name) const;
+  void check_new_locked(const std::string& name, const std::vector<RecordingInfo>& kept) const;  // kept: list()
 
   std::filesystem::path folder_;
   std::size_t max_count_;

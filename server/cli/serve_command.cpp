@@ -18,7 +18,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -255,10 +254,7 @@ ServeOptions options_of(const Arguments& args) {
   }
   options.web = args.text("web");
   options.data = data_folder(args);
-  const std::string urdf_path = args.text("models") + "/bopbop.urdf";
-  std::ifstream urdf(urdf_path);
-  if (!urdf) throw UsageError("--models: cannot read " + urdf_path);
-  options.urdf.assign(std::istreambuf_iterator<char>(urdf), std::istreambuf_iterator<char>());
+  options.urdf = urdf_text_flag(args);
   return options;
 }
 

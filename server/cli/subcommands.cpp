@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #ifndef BOPBOP_DEFAULT_MODELS
@@ -39,6 +41,13 @@ Robot load_robot_flag(const Arguments& args) {
   } catch (const std::exception& e) {
     throw UsageError(e.what());
   }
+}
+
+std::string urdf_text_flag(const Arguments& args) {
+  const std::string path = args.text("models") + "/bopbop.urdf";
+  std::ifstream in(path);
+  if (!in) throw UsageError("--models: cannot read " + path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 GaitParameters gait_from_flags(const Arguments& args, bool period_is_range, bool length_is_range) {

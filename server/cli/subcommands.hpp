@@ -43,6 +43,8 @@ std::string ranged(const std::string& what, const Range& range);
 
 /// The robot of the --models flag, or a UsageError saying what is wrong with that folder.
 Robot load_robot_flag(const Arguments& args);
+/// The text of the --models folder's bopbop.urdf (for /robot_description), or a UsageError.
+std::string urdf_text_flag(const Arguments& args);
 
 /// The gait of --period, --length and --zmp: the paper's reference gait with the given fields
 /// replaced (a flag that is a swept range is left to the caller). Not validated: solve_gait does

@@ -14,8 +14,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <iterator>
 #include <memory>
+#include <utility>
 
 namespace bopbop::cli {
 
@@ -94,11 +94,9 @@ class JsonFrames {
 // --record: the MCAP file of the server's recordings, written as the frames come.
 class McapFrames {
  public:
-  McapFrames(const Robot& robot, const WalkOptions& o, const std::string& models) : file_(o.record, std::ios::binary) {
+  McapFrames(const Robot& robot, const WalkOptions& o, std::string urdf)
+      : file_(o.record, std::ios::binary), urdf_(std::move(urdf)) {
     if (!file_) throw UsageError("--record: cannot write " + o.record);
-    std::ifstream in(models + "/bopbop.urdf");
-    if (!in) throw UsageError("--models: cannot read " + models + "/bopbop.urdf");
-    urdf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     writer_ = std::make_unique<api::McapRecordingWriter>(robot.model, urdf_, o.rates.display, file_);
   }
   void write(const Frame& f, const Director& director) {
@@ -149,7 +147,7 @@ int run_walk(const Arguments& args) {
   std::ostream& out = output.stream();
   Director director(robot, gait, o.rates);
   std::unique_ptr<McapFrames> record;
-  if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o, args.text("models"));
+  if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o, urdf_text_flag(args));
   bool walked;
   if (o.format == "csv") {
     CsvFrames writer(robot.model, o, out);
