@@ -26,6 +26,13 @@ json array_of(json items, const std::string& description) {
   return {{"type", "array"}, {"items", std::move(items)}, {"description", description}};
 }
 
+// An object of one number in `unit` per name.
+json by_name(const std::vector<std::string>& names, const std::string& title, const std::string& unit) {
+  json values = json::object();
+  for (const std::string& name : names) values[name] = number(unit);
+  return object(title, "by joint name", values);
+}
+
 json time_schema(const std::string& description) {
   return {{"type", "object"},
           {"title", "time"},
@@ -77,13 +84,18 @@ json joint_states_schema() {
                 {{"timestamp", time_schema("simulated time")}, {"joints", array_of(joint, "actuated order")}});
 }
 
+std::vector<std::string> joint_names(const Model& model) {
+  std::vector<std::string> names;
+  for (const Joint& joint : model.joints) names.push_back(joint.name);
+  return names;
+}
+
 json power_schema(const Model& model) {
-  json joints = json::object();
-  for (const Joint& joint : model.joints) joints[joint.name] = number("W, P_i qd_i (signed)");
+  const json joints = by_name(joint_names(model), "bopbop.JointPower", "W, P_i qd_i (signed)");
   return object("bopbop.Power", "the power the joints need",
                 {{"timestamp", time_schema("simulated time")},
                  {"total", number("W, required: sum |P_i qd_i|")},
-                 {"joints", object("bopbop.JointPower", "by joint name", joints)}});
+                 {"joints", joints}});
 }
 
 json scene_update_schema() {
@@ -146,6 +158,47 @@ json events_schema() {
                  {"step", integer("the step index at the event")}});
 }
 
+// An array of exactly `count` numbers.
+json numbers(int count, const std::string& description) {
+  return {{"type", "array"},
+          {"items", {{"type", "number"}}},
+          {"minItems", count},
+          {"maxItems", count},
+          {"description", description}};
+}
+
+json triple(const std::string& description) { return numbers(3, description); }
+
+json link_pose() {
+  return object("bopbop.LinkPose", "a link's world pose",
+                {{"position", triple("m, x y z")}, {"orientation", numbers(4, "unit quaternion w x y z")}});
+}
+
+json state_schema(const Model& model) {
+  const std::vector<std::string> joints = joint_names(model);
+  json poses = json::object();
+  for (const Link& link : model.links) poses[link.name] = link_pose();
+  return object("bopbop.State", "a state frame of the page's stream, GET /ws (docs/api.md)",
+                {{"type", text("state")},
+                 {"index", integer("frames since the start or the last reset")},
+                 {"time", number("s, simulated")},
+                 {"step", integer("the step index")},
+                 {"support_foot", text("right or left")},
+                 {"paused", {{"type", "boolean"}}},
+                 {"speed", number("the speed factor")},
+                 {"walk", text("walking, falling or fallen")},
+                 {"tipping", {{"type", "boolean"}}},
+                 {"q", by_name(joints, "bopbop.JointAngles", "rad")},
+                 {"qd", by_name(joints, "bopbop.JointVelocities", "rad/s")},
+                 {"torque", by_name(joints, "bopbop.JointTorques", "N m, applied")},
+                 {"links", object("bopbop.LinkPoses", "every link's world pose, by name", poses)},
+                 {"zmp", triple("m, the ZMP recomputed from the motion")},
+                 {"com", triple("m, the centre of mass")},
+                 {"pen", triple("m, the pen at the top of the trunk")},
+                 {"power", number("W, required: sum |P_i qd_i|")},
+                 {"joint_power", by_name(joints, "bopbop.JointPower", "W, P_i qd_i (signed)")}});
+}
+
 json string_schema() { return object("std_msgs/String", "the URDF text", {{"data", text("the robot's URDF")}}); }
 
 }  // namespace
@@ -158,6 +211,10 @@ std::vector<ChannelInfo> foxglove_channels(const Model& model) {
           {kGroundMarks, "/bopbop/zmp", "foxglove.SceneUpdate", scene_update_schema(), false},
           {kGait, "/bopbop/gait", "bopbop.Gait", gait_schema(), true},
           {kEvents, "/bopbop/events", "foxglove.Log", events_schema(), false}};
+}
+
+ChannelInfo state_channel(const Model& model) {
+  return {kState, "/bopbop/state", "bopbop.State", state_schema(model), false};
 }
 
 }  // namespace bopbop::api

@@ -19,9 +19,11 @@ const std::string kLibrary = std::string("bopbop ") + BOPBOP_VERSION;
 
 McapRecordingWriter::McapRecordingWriter(const Model& model, const std::string& urdf, double display_rate,
                                          std::ostream& out)
-    : urdf_(urdf), display_rate_(display_rate), messages_(model), mcap_(out, kProfile, kLibrary) {
+    : urdf_(urdf), display_rate_(display_rate), messages_(model), states_(model), mcap_(out, kProfile, kLibrary) {
   // One schema per channel, with the channel's id: their names are all different.
-  for (const ChannelInfo& channel : foxglove_channels(model)) {
+  std::vector<ChannelInfo> channels = foxglove_channels(model);
+  channels.push_back(state_channel(model));
+  for (const ChannelInfo& channel : channels) {
     const auto id = static_cast<std::uint16_t>(channel.id);
     mcap_.add_schema({id, channel.schema_name, "jsonschema", channel.schema.dump()});
     mcap_.add_channel({id, id, channel.topic, "json", {}});
@@ -45,6 +47,7 @@ void McapRecordingWriter::add(const RecordedFrame& recorded) {
   message(kJointStates, messages_.joint_states(f));
   message(kPower, messages_.power(f));
   message(kGroundMarks, marks);
+  message(kState, states_.state(f));
   for (const WalkEvent& event : messages_.events(f, [&recorded] { return recorded.tipping_reason; }))
     message(kEvents, FoxgloveWriter::event(event, f));
   if (recorded.gait && recorded.gait != gait_) {

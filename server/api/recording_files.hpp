@@ -5,6 +5,7 @@
 // row per frame. Every frame the Director made at the display rate is in both.
 #include "foxglove_channels.hpp"
 #include "foxglove_messages.hpp"
+#include "frame_json.hpp"
 #include "recording_store.hpp"
 #include "walk_recorder.hpp"
 
@@ -19,7 +20,8 @@
 namespace bopbop::api {
 
 /// MCAP: /robot_description once, /bopbop/gait at the start and at each gait taken, /tf,
-/// /joint_states, /bopbop/power and /bopbop/zmp every frame, /bopbop/events as they happen.
+/// /joint_states, /bopbop/power, /bopbop/zmp and /bopbop/state (the page's frame, which it
+/// replays) every frame, /bopbop/events as they happen.
 /// Log and publish times are the recording's clock (ns): the first frame's simulated time, then
 /// each frame's simulated advance (one display period across a reset, none while paused); the
 /// messages' own timestamps are the walk's simulated time.
@@ -39,12 +41,13 @@ class McapRecordingWriter {
   const std::string& urdf_;
   const double display_rate_;
   FoxgloveWriter messages_;
+  FrameWriter states_;
   record::McapWriter mcap_;
   std::shared_ptr<const Solution> gait_;  // the last gait written
   std::uint64_t clock_ = 0;               // ns, the recording's clock at the current frame
   double last_time_ = 0.0;                // s, the previous frame's simulated time
   long frames_ = 0;
-  std::array<std::uint32_t, kChannelCount + 1> sequence_{};  // per channel id: messages written
+  std::array<std::uint32_t, kState + 1> sequence_{};  // per channel id: messages written
 };
 
 /// CSV: '#' lines saying what it is, then the columns of `bopbop solve --format csv` (in the

@@ -3,4 +3,4 @@
 # lockfile, then node's test runner against the bopbop executable given as $1.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-exec "$here/../../support/node_test.sh" "$here" foxglove.test.mjs "${1:?usage: run.sh PATH/TO/bopbop}"
+exec "$here/../../support/node_test.sh" "$here" "${1:?usage: run.sh PATH/TO/bopbop}" foxglove.test.mjs

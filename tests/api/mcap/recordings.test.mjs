@@ -18,7 +18,7 @@ const binary = process.env.BOPBOP ?? path.join(root, 'build', 'release', 'server
 const web = path.join(root, 'web');
 const urdf = readFileSync(path.join(root, 'models', 'bopbop.urdf'), 'utf8');
 const ns = (seconds) => Math.round(seconds * 1e9);
-const FRAME_TOPICS = ['/tf', '/joint_states', '/bopbop/power', '/bopbop/zmp'];  // one message a frame
+const FRAME_TOPICS = ['/tf', '/joint_states', '/bopbop/power', '/bopbop/zmp', '/bopbop/state'];  // one message a frame
 const decoder = new TextDecoder();
 
 // CSV rows as objects of numbers (the '#' lines skipped).
@@ -53,9 +53,9 @@ function checkFile(file, frames, first, last) {
   assert.ok(file.records.MessageIndex >= file.records.Chunk, 'a Message Index after every chunk');
   assert.deepEqual(file.summaryOffsets, [0x03, 0x04, 0x08, 0x0b, 0x0d], 'schemas, channels, chunk indexes, statistics, metadata indexes');
   assert.notEqual(file.footer.summaryCrc, 0);
-  assert.equal(file.statistics.schemaCount, 7);
-  assert.equal(file.statistics.channelCount, 7);
-  assert.equal(file.records.Schema, 14, 'each schema in the data section and in the summary');
+  assert.equal(file.statistics.schemaCount, 8);
+  assert.equal(file.statistics.channelCount, 8);
+  assert.equal(file.records.Schema, 16, 'each schema in the data section and in the summary');
   assert.equal(file.records.Message, file.statistics.messageCount);
   let counted = 0;
   for (const [topic, channel] of Object.entries(file.channels)) {
@@ -72,6 +72,7 @@ function checkFile(file, frames, first, last) {
   assert.equal(file.channels['/tf'].schemaName, 'foxglove.FrameTransforms');
   assert.equal(file.channels['/joint_states'].schemaName, 'foxglove.JointStates');
   assert.equal(file.channels['/bopbop/zmp'].schemaName, 'foxglove.SceneUpdate');
+  assert.equal(file.channels['/bopbop/state'].schemaName, 'bopbop.State');
   assert.equal(file.statistics.messageStartTime, ns(first));
   assert.equal(file.statistics.messageEndTime, ns(last));
   assert.deepEqual(file.metadata[0].entries.frames, String(frames));
@@ -107,6 +108,23 @@ suite('bopbop walk --record', () => {
     for (const [k, m] of found.entries()) {
       const joints = JSON.parse(decoder.decode(m.data)).joints;
       for (const joint of joints) assert.ok(Math.abs(joint.position - rows[100 + k][`q:${joint.name}`]) < 1e-5, joint.name);
+    }
+  });
+
+  test("each frame's /bopbop/state is the CSV row of the same frame, which another writer wrote", async () => {
+    const states = (await messages(bytes, { topics: ['/bopbop/state'] })).map((m) => JSON.parse(decoder.decode(m.data)));
+    assert.equal(states.length, rows.length);
+    for (const [k, state] of states.entries()) {
+      const row = rows[k];
+      assert.equal(state.type, 'state');
+      assert.equal(state.index, row.index);
+      assert.ok(Math.abs(state.time - row.time) < 1e-8, `frame ${k}: ${state.time} against ${row.time}`);
+      assert.ok(Math.abs(state.power - row.power) <= 1e-5 * Math.max(1, Math.abs(row.power)), `power at frame ${k}`);
+      for (const [joint, q] of Object.entries(state.q)) assert.ok(Math.abs(q - row[`q:${joint}`]) < 1e-5, `${joint} at frame ${k}`);
+      for (const [link, pose] of Object.entries(state.links)) {
+        const csv = ['x', 'y', 'z', 'qw', 'qx', 'qy', 'qz'].map((c) => row[`${link}:${c}`]);
+        [...pose.position, ...pose.orientation].forEach((v, i) => assert.ok(Math.abs(v - csv[i]) < 1e-5, `${link} at frame ${k}`));
+      }
     }
   });
 

@@ -4,4 +4,4 @@
 # executable given as $1.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-exec "$here/../../support/node_test.sh" "$here" recordings.test.mjs "${1:?usage: run.sh PATH/TO/bopbop}"
+exec "$here/../../support/node_test.sh" "$here" "${1:?usage: run.sh PATH/TO/bopbop}" recordings.test.mjs page_reader.test.mjs
