@@ -1,7 +1,7 @@
 #pragma once
 // Appends JSON to a string by hand, for the messages made at the display rate (state frames,
-// the Foxglove channels' messages): numbers at a fixed number of significant digits with
-// std::to_chars, non-finite ones as null, keys quoted once beforehand. Nothing here allocates
+// the Foxglove channels' messages): numbers at a fixed number of significant digits
+// (write_significant), non-finite ones as null, keys quoted once beforehand. Nothing here allocates
 // beyond the string's own growth.
 #include "engine/director.hpp"
 
@@ -16,6 +16,12 @@ namespace bopbop::api {
 
 /// `name` as a JSON string followed by ':', ready to be appended as a key.
 std::string quoted_key(const std::string& name);
+
+/// Writes finite `v` at `digits` (1 to 15) significant digits into [first, last) (24 bytes are
+/// enough) and returns the end: the text printf's %.*g gives, but for the last digit where the
+/// decimal value lies within a rounding error of a tie. It costs under half of to_chars' own
+/// precision form, which goes through printf (bench/bench_record, docs/performance.md).
+char* write_significant(char* first, char* last, double v, int digits);
 
 /// Appends JSON to a string; numbers at a fixed number of significant digits, non-finite as null.
 class JsonAppender {
@@ -32,8 +38,7 @@ class JsonAppender {
   JsonAppender& number(double v, int digits = 6) {
     if (!std::isfinite(v)) return raw("null");
     char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits).ptr;
-    out_.append(buffer, end);
+    out_.append(buffer, write_significant(buffer, buffer + sizeof buffer, v, digits));
     return *this;
   }
   JsonAppender& integer(long v) {

@@ -2,9 +2,11 @@
 
 #include "engine/solution_io.hpp"
 #include "http/message.hpp"
+#include "json_appender.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -14,6 +16,17 @@ namespace {
 
 constexpr const char* kProfile = "";  // no well-known profile: JSON messages described by JSON Schemas
 const std::string kLibrary = std::string("bopbop ") + BOPBOP_VERSION;
+constexpr int kCsvDigits = 10;  // significant digits of the CSV's numbers
+
+// ",v" as an ostream at precision 10 writes it (%.10g), at half the cost (write_significant).
+void put_number(std::ostream& out, double v) {
+  if (!std::isfinite(v)) {
+    out << ',' << v;
+    return;
+  }
+  char buffer[32] = {','};
+  out.write(buffer, write_significant(buffer + 1, buffer + sizeof buffer, v, kCsvDigits) - buffer);
+}
 
 }  // namespace
 
@@ -67,7 +80,7 @@ void McapRecordingWriter::finish() {
 }
 
 CsvRecordingWriter::CsvRecordingWriter(const Model& model, double display_rate, std::ostream& out) : out_(out) {
-  out_ << std::setprecision(10);
+  out_ << std::setprecision(kCsvDigits);
   out_ << "# bopbop recording: one row per frame at " << display_rate << " Hz; t is the simulated time (s)\n"
        << "# world frame: x forward, y left, z up; m, rad, rad/s, rad/s^2, N m, W; link orientations are unit"
           " quaternions qw qx qy qz\n";
@@ -80,10 +93,11 @@ void CsvRecordingWriter::add(const RecordedFrame& recorded) {
   const Frame& f = recorded.frame;
   out_ << f.time;
   for (const auto* values : {&f.q, &f.qd, &f.qdd, &f.torque, &f.joint_power})
-    for (double v : *values) out_ << "," << v;
-  out_ << "," << f.zmp[0] << "," << f.zmp[1];
-  for (double v : f.com) out_ << "," << v;
-  for (double v : f.pen) out_ << "," << v;
+    for (double v : *values) put_number(out_, v);
+  put_number(out_, f.zmp[0]);
+  put_number(out_, f.zmp[1]);
+  for (double v : f.com) put_number(out_, v);
+  for (double v : f.pen) put_number(out_, v);
   write_link_poses(f, out_);
   out_ << "\n";
 }
@@ -95,8 +109,8 @@ void write_link_pose_columns(const Model& model, std::ostream& out) {
 
 void write_link_poses(const Frame& frame, std::ostream& out) {
   for (const LinkPose& p : frame.links) {
-    for (double v : p.position) out << "," << v;
-    for (double v : p.orientation) out << "," << v;
+    for (double v : p.position) put_number(out, v);
+    for (double v : p.orientation) put_number(out, v);
   }
 }
 

@@ -65,7 +65,7 @@ class CsvRecordingWriter {
 /// Each link's pose columns, ",LINK:x,LINK:y,LINK:z,LINK:qw,LINK:qx,LINK:qy,LINK:qz" (m, unit
 /// quaternion), for the CSV of a recording and of `bopbop walk`.
 void write_link_pose_columns(const Model& model, std::ostream& out);
-/// `frame`'s values of those columns, each after a comma.
+/// `frame`'s values of those columns, each after a comma, at 10 significant digits (%.10g).
 void write_link_poses(const Frame& frame, std::ostream& out);
 
 /// A recording's two files in memory, MCAP and CSV. @throws ApiError 400 naming "frames" when it is empty.

@@ -15,3 +15,7 @@ set_tests_properties(api_foxglove PROPERTIES TIMEOUT 300)
 # MCAP reader (@mcap/core, pinned in tests/api/mcap's lockfile), and their durability under SIGKILL.
 add_test(NAME api_mcap COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mcap/run.sh $<TARGET_FILE:bopbop>)
 set_tests_properties(api_mcap PROPERTIES TIMEOUT 300)
+
+# The numbers of the display-rate messages (json_appender.hpp) against printf's %g.
+bopbop_test(test_json_appender test_json_appender.cpp)
+target_link_libraries(test_json_appender PRIVATE bopbop_api)
