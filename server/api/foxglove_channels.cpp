@@ -121,7 +121,7 @@ json scene_update_schema() {
   const json entity = object("foxglove.SceneEntity", "one group of marks",
                              {{"timestamp", time_schema("simulated time")},
                               {"frame_id", text("world")},
-                              {"id", text("marks, or pen_trail/N for the Nth second of the pen's trail")},
+                              {"id", text("marks, or pen_trail/N for the Nth quarter second of the pen's trail")},
                               {"lifetime", time_schema("0: until replaced")},
                               {"frame_locked", {{"type", "boolean"}}},
                               {"spheres", array_of(sphere, "the ZMP, the centre of mass on the ground")},

@@ -44,14 +44,21 @@ void append_colour(JsonAppender& json, const std::array<double, 4>& c) {
   json.raw(",\"a\":").number(c[3]).raw("}");
 }
 
-// A sphere or a box of `size` at `pose`.
-void append_solid(JsonAppender& json, const Pose& pose, const std::array<double, 3>& size,
-                  const std::array<double, 4>& colour) {
-  json.raw("{\"pose\":");
-  append_pose(json, pose);
+// What follows a sphere's or a box's pose, its size and colour: the same every frame, so written once.
+std::string solid_tail(const std::array<double, 3>& size, const std::array<double, 4>& colour) {
+  std::string tail;
+  JsonAppender json(tail);
   json.raw(",\"size\":").xyz(size).raw(",\"color\":");
   append_colour(json, colour);
   json.raw("}");
+  return tail;
+}
+
+// A sphere or a box at `pose`; `tail` its solid_tail.
+void append_solid(JsonAppender& json, const Pose& pose, const std::string& tail) {
+  json.raw("{\"pose\":");
+  append_pose(json, pose);
+  json.raw(tail);
 }
 
 Pose at(const std::array<double, 3>& p) {
@@ -95,7 +102,12 @@ std::uint64_t foxglove_time(double seconds) {
   return std::isfinite(seconds) && seconds > 0.0 ? static_cast<std::uint64_t>(std::llround(seconds * 1e9)) : 0;
 }
 
-FoxgloveWriter::FoxgloveWriter(const Model& model) : model_(model), parent_(model.links.size(), -1) {
+FoxgloveWriter::FoxgloveWriter(const Model& model)
+    : model_(model),
+      parent_(model.links.size(), -1),
+      zmp_tail_(solid_tail({kMarkDiameter, kMarkDiameter, kMarkDiameter}, kZmpColour)),
+      com_tail_(solid_tail({kMarkDiameter, kMarkDiameter, kMarkDiameter}, kComColour)),
+      sole_tail_(solid_tail({model.sole.length, model.sole.width, kSoleThickness}, kSoleColour)) {
   for (const Link& link : model.links) link_names_.push_back(nlohmann::json(link.name).dump());
   for (const Joint& joint : model.joints) {
     joint_names_.push_back(nlohmann::json(joint.name).dump());
@@ -186,14 +198,14 @@ const std::string& FoxgloveWriter::ground_marks(const Frame& f) {
   json.raw("],\"entities\":[");
   append_entity_head(json, time, "marks", -1, 0.0);
   json.raw(",\"spheres\":[");
-  append_solid(json, at(f.zmp), {kMarkDiameter, kMarkDiameter, kMarkDiameter}, kZmpColour);
+  append_solid(json, at(f.zmp), zmp_tail_);
   json.raw(",");
-  append_solid(json, at({f.com[0], f.com[1], f.zmp[2]}), {kMarkDiameter, kMarkDiameter, kMarkDiameter}, kComColour);
+  append_solid(json, at({f.com[0], f.com[1], f.zmp[2]}), com_tail_);
   const Pose foot = pose_of(f.links[model_.foot[static_cast<int>(f.support)]]);
   Pose sole = foot;
   sole.translation() = foot * model_.sole.centre;
   json.raw("],\"cubes\":[");
-  append_solid(json, sole, {model_.sole.length, model_.sole.width, kSoleThickness}, kSoleColour);
+  append_solid(json, sole, sole_tail_);
   json.raw("],\"arrows\":[");
   if (norm(f.push) > 0.0) append_push(json, f, pose_of(f.links[model_.trunk]));
   json.raw("],\"lines\":[]},");

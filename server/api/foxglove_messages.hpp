@@ -37,7 +37,7 @@ class FoxgloveWriter {
   /// bopbop.Power: total (W, sum |P_i qd_i|) and each joint's P_i qd_i (W).
   std::string power(const Frame& frame) const;
   /// foxglove.SceneUpdate: the ZMP, the centre of mass on the ground, the support sole, a push
-  /// while it acts, and the pen's trail (one entity per second, each kept 30 s). Call it for every
+  /// while it acts, and the pen's trail (one entity per quarter second, each kept 30 s). Call it for every
   /// frame, wanted or not: the trail is made of them. After a reset every entity is deleted.
   const std::string& ground_marks(const Frame& frame);
   /// The events between the previous frame and `frame` (steps, a push starting, tipping, reset,
@@ -55,7 +55,8 @@ class FoxgloveWriter {
   static std::string event(const WalkEvent& event, const Frame& frame);
 
   /// Seconds of pen trail per SceneUpdate entity, and how long each is kept (s).
-  static constexpr double kTrailChunk = 1.0, kTrailKept = 30.0;
+  /// A quarter of a second: every frame sends its entity whole, 7.5 points on average.
+  static constexpr double kTrailChunk = 0.25, kTrailKept = 30.0;
 
  private:
   void extend_trail(const Frame& frame);
@@ -63,6 +64,7 @@ class FoxgloveWriter {
   const Model& model_;
   std::vector<std::string> link_names_, joint_names_, joint_keys_;  // quoted: "\"pelvis\"", "\"pelvis\":"
   std::vector<int> parent_;                                         // each link's URDF parent link, -1 for the root
+  const std::string zmp_tail_, com_tail_, sole_tail_;               // their size and colour, written once
   // The trail's current chunk (world, m) and the state events compare with: Director thread only.
   std::vector<std::array<double, 3>> trail_;
   long chunk_ = -1, marks_index_ = -1;  // the trail's chunk, and the frame index it last saw
