@@ -50,6 +50,7 @@ struct ServeOptions {
   std::chrono::seconds auto_reset = LiveSimulation::kAutoReset;  // a fallen walk nobody watches starts again
   AccessPolicy access;
   std::string urdf;  // the robot's URDF text, for Foxglove's /robot_description
+  std::uintmax_t recording_bytes = ApiLimits{}.recording_bytes;  // of the recordings kept on disk
 };
 
 std::string data_folder(const Arguments& args) {
@@ -90,8 +91,7 @@ struct Server {
         sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
         optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
-        recordings(std::filesystem::path(options.data) / "recordings", api_limits.recordings,
-                   api_limits.recording_bytes),
+        recordings(std::filesystem::path(options.data) / "recordings", api_limits.recordings, options.recording_bytes),
         urdf(options.urdf),
         web(options.web),
         connections(options.max_connections),
@@ -240,6 +240,7 @@ ServeOptions options_of(const Arguments& args) {
   if (ec) throw UsageError("--host must be an IP address (127.0.0.1, 0.0.0.0, ::1), got '" + args.text("host") + "'");
   options.endpoint = {address, static_cast<unsigned short>(args.integer("port", 0, 65535))};
   options.max_connections = args.integer("max-connections", 1, 100000);
+  options.recording_bytes = static_cast<std::uintmax_t>(args.integer("max-recordings-mib", 1, 65536)) << 20;
   options.threads = args.has("threads") ? args.integer("threads", 1, 64)
                                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.idle = std::chrono::seconds(args.integer("idle-timeout", 1, 3600));
@@ -287,6 +288,8 @@ SubcommandEntry serve_subcommand() {
             {"data", "DIR", "folder of the presets and of the recordings (DIR/recordings), created if missing",
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},
+            {"max-recordings-mib", "MIB",
+             "bytes of recordings kept on disk at most, in MiB (1 to 65536); keeping one more is 429", "1024"},
             {"threads", "N", "threads serving connections (1 to 64)", "one per core"},
             {"auto-reset", "S (seconds)",
              "a fallen walk that no client watches for this long starts again by itself (1 to 86400)", "10"},

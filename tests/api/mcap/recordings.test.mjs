@@ -246,6 +246,35 @@ suite('recordings over REST', () => {
   });
 });
 
+suite('recordings past the bytes cap (--max-recordings-mib 1)', () => {
+  let server;
+  before(async () => {
+    server = await startServer({ binary, web, extra: ['--max-recordings-mib', '1'] });
+  });
+  after(async () => {
+    await server.stop();
+    server.removeData();
+  });
+
+  test('the one that would pass 1 MiB is refused with a clear 429, and what is kept stays whole', async () => {
+    const listed = (await api(server, 'GET', '/api/recordings')).body;
+    assert.equal(listed.max_bytes, 1 << 20);
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.time >= 1.5, { message: '1 s of walk in the ring' });
+    const first = await api(server, 'POST', '/api/recordings', { name: 'first', last: 1 });
+    assert.equal(first.status, 201, JSON.stringify(first.body));
+    const size = first.body.bytes.mcap + first.body.bytes.csv;
+    assert.ok(size > (1 << 19) && size < (1 << 20), `one second is ${size} bytes: the second passes the cap`);
+    const past = await api(server, 'POST', '/api/recordings', { name: 'second', last: 1 });
+    assert.equal(past.status, 429, JSON.stringify(past.body));
+    assert.match(past.body.error.message, new RegExp(`at most ${1 << 20} bytes of recordings are kept`));
+    const after_ = (await api(server, 'GET', '/api/recordings')).body.recordings;
+    assert.deepEqual(after_.map((r) => r.name), ['first']);
+    const kept = await download(server, 'first');
+    assert.equal(kept.bytes.length, first.body.bytes.mcap);
+    checkFile(await describe(kept.bytes), 60, first.body.start, first.body.end);
+  });
+});
+
 suite('recordings survive SIGKILL', () => {
   const data = mkdtempSync(path.join(tmpdir(), 'bopbop-recordings-'));
   after(() => rmSync(data, { recursive: true, force: true }));
