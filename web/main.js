@@ -11,6 +11,7 @@ import { FallNotice } from './fall.js';
 import { clearUnreachable } from './errors.js';
 import { Ghost } from './ghost.js';
 import { bindShortcuts } from './keyboard.js';
+import { FrameHistory } from './history.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
 import { LivePlots } from './plots.js';
@@ -22,6 +23,7 @@ import { SimControls } from './sim.js';
 import { SoleDrawing } from './sole_drawing.js';
 import { GaitSummary } from './summary.js';
 import { Tabs } from './tabs.js';
+import { Timeline } from './timeline.js';
 import { Viewer } from './viewer.js';
 
 const $ = (id) => document.getElementById(id);
@@ -29,8 +31,12 @@ const connection = new ConnectionIndicator($('connection'));
 const metrics = new Metrics();
 
 // The page's diagnostic handle, for the browser tests and for a person in the console.
-// camera(), plots() and preview() are set once the view is built.
-const diagnostics = { metrics: (since) => metrics.summary(since), camera: () => null, plots: () => null, preview: () => null };
+// camera(), plots(), preview(), timeline() and drawnPose() are set once the view is built.
+const diagnostics = {
+  metrics: (since) => metrics.summary(since), camera: () => null, plots: () => null, preview: () => null,
+  timeline: () => null, drawnPose: () => null,
+};
+const HISTORY_FRAMES = 7200;  // 120 s of frames at the display rate (60 Hz)
 globalThis.bopbop = diagnostics;
 
 // The server's session, named by the stream's hello: another id than the last one is a
@@ -131,6 +137,7 @@ class LiveView {
     this.plots = new LivePlots($('plot-total'), $('plot-joints'), $('joint-signal'), model.joints.map((j) => j.name));
     this.hud = new Hud();
     this.framesSinceDraw = 0;  // frames taken since the last draw: the first draw with one shows the robot
+    this.schedule = [[], NaN];  // the walked gait's ZMP schedule and step period, drawn again after a replay
 
     this.viewer.beforeRender.push((now) => {
       this.cameras.update(now);
@@ -162,6 +169,45 @@ class LiveView {
     this.framesSinceDraw += 1;
   }
 
+  // The frames `from` to `to` (indices) of `history` into the ground marks, the robot and the
+  // rest drawn at `to`: a frame of the past drawn as a live one is, without the live plots.
+  // The robot is placed only where the marks read it (a step's first frame) and at `to`.
+  drawSpan(history, from, to) {
+    let step = NaN, frame;
+    for (let i = from; i <= to; ++i) {
+      frame = history.frameAt(i);
+      if (i === to || frame.step !== step) this.robot.apply(frame);
+      step = frame.step;
+      this.marks.apply(frame);
+    }
+    this.ghost.follow(frame);
+    const pelvis = frame.links[this.pelvis].position;
+    this.cameras.track(pelvis[0], pelvis[1]);
+    this.viewer.centreGround(pelvis[0], pelvis[1]);
+    this.hud.show(frame);
+    this.viewer.requestRender();
+  }
+
+  // rows, period: the ZMP schedule to draw on the sole, kept to be drawn again after a replay.
+  setSchedule(rows, period) {
+    this.schedule = [rows, period];
+    this.marks.setSchedule(rows, period);
+  }
+
+  restoreSchedule() {
+    this.marks.setSchedule(...this.schedule);
+  }
+
+  // {link name: {position, orientation (w, x, y, z)}} of the robot as three.js draws it.
+  drawnPose() {
+    const pose = {};
+    for (const [name, group] of this.robot.links) {
+      const { position: p, quaternion: q } = group;
+      pose[name] = { position: [p.x, p.y, p.z], orientation: [q.w, q.x, q.y, q.z] };
+    }
+    return pose;
+  }
+
   // A restarted server walks from its own start: the marks and plots of the old walk go.
   clear() {
     this.marks.clear();
@@ -183,7 +229,7 @@ class Controls {
     view.viewer.afterRender.push(() => this.preview.drawn());
     this.sole = new SoleDrawing($('sole-drawing'), model.sole, (i, x, y) => this.gait.setPoint(i, x, y));
     this.gait = new GaitControls($('gait-form'), model, openapi, {
-      onSchedule: (rows) => view.marks.setSchedule(rows, this.walkingPeriod),
+      onSchedule: (rows) => view.setSchedule(rows, this.walkingPeriod),
       // Every change of the form is previewed; the drawing follows the table's numbers.
       onChange: () => {
         this.sole.show(this.gait.schedule());
@@ -262,25 +308,49 @@ class Controls {
   }
 }
 
+// The timeline under the 3D view over the live history of frames, and its marks of what the
+// stream and this page's pushes tell.
+function buildTimeline(model, view, controls) {
+  const history = new FrameHistory(model, HISTORY_FRAMES);
+  const ids = ['play', 'back', 'forward', 'speed', 'live', 'status', 'from', 'to', 'png', 'video', 'csv', 'track'];
+  const timeline = new Timeline(Object.fromEntries(ids.map((id) => [id, $(`timeline-${id}`)])), view, history);
+  view.viewer.beforeRender.push((now) => timeline.tick(now));
+  controls.sim.onPushed = ({ applied }) => {
+    if (history.length > 0) history.mark(history.timeAt(history.length - 1), 'push', `push [${applied.force.join(', ')}] N, ${applied.duration} s`);
+  };
+  return timeline;
+}
+
+// A gait taken by the walk, on the live history at its newest frame.
+function markGait(history, message) {
+  if (message.status !== 'walking' || history.length === 0) return;
+  const { step_period: period, step_length: length } = message.gait;
+  history.mark(history.timeAt(history.length - 1), 'gait', `gait ${period} s, ${length} m`);
+}
+
 // The stream's messages to the view and the controls.
-function wireStream({ client, session }, view, controls) {
+function wireStream({ client, session }, view, controls, timeline) {
   client
     // A restarted server's walk starts over, and its presets may differ. Either way the gait may
     // have changed while the page was away.
     .on('hello', (hello) => {
       if (session.restartedBy(hello)) {
         view.clear();
+        timeline.clearLive();
         controls.presets.reload();
       }
       controls.refreshGait();
     })
     .on('state', (frame, arrived) => {
-      view.draw(frame);
+      timeline.takeLive(frame);
       controls.sim.showState(frame);
       controls.follow(frame);
       metrics.apply.add(performance.now() - arrived);
     })
-    .on('gait', (message) => controls.gaitAnnounced(message))
+    .on('gait', (message) => {
+      controls.gaitAnnounced(message);
+      markGait(timeline.liveHistory, message);
+    })
     .on('fall', (message) => controls.fall.fell(message))
     .on('presets', () => controls.presets.reload())
     .on('sweep', (message) => controls.sweep.onMessage(message))
@@ -291,7 +361,7 @@ function wireStream({ client, session }, view, controls) {
 }
 
 // The help dialog and the single-key shortcuts (docs/web.md).
-function bindKeys(view, controls) {
+function bindKeys(view, controls, timeline) {
   const { cameras } = view;
   const { sim, tabs } = controls;
   const help = $('help');
@@ -314,6 +384,14 @@ function bindKeys(view, controls) {
     '+': () => sim.nudgeSpeed(1),
     '=': () => sim.nudgeSpeed(1),
     '-': () => sim.nudgeSpeed(-1),
+    k: onLive(() => timeline.togglePlay()),
+    ',': onLive(() => timeline.stepBy(-1)),
+    '.': onLive(() => timeline.stepBy(1)),
+    '<': onLive(() => timeline.stepBy(-60)),  // a second of frames at 60 Hz
+    '>': onLive(() => timeline.stepBy(60)),
+    '[': onLive(() => timeline.spanFrom()),
+    ']': onLive(() => timeline.spanTo()),
+    end: onLive(() => timeline.live()),
     l: () => tabs.show('live'),
     a: () => tabs.show('analysis'),
     '?': () => help.showModal(),
@@ -332,9 +410,12 @@ async function start() {
   diagnostics.preview = () => controls.preview.state();
   controls.showGait(liveGait);
   controls.presets.reload();
-  wireStream(stream, view, controls);
+  const timeline = buildTimeline(model, view, controls);
+  diagnostics.timeline = () => timeline.state();
+  diagnostics.drawnPose = () => view.drawnPose();
+  wireStream(stream, view, controls, timeline);
   metrics.mark('built');
-  bindKeys(view, controls);
+  bindKeys(view, controls, timeline);
 }
 
 start();

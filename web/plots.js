@@ -81,6 +81,24 @@ function boundaryPlugin(boundaries) {
   };
 }
 
+// A solid vertical line at the time the timeline's cursor is on (NaN: none, the view is live).
+function cursorPlugin(plots) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const time = plots.cursorTime;
+        if (!(time >= u.scales.x.min && time <= u.scales.x.max)) return;
+        const { ctx, bbox } = u;
+        const x = Math.round(u.valToPos(time, 'x', true));
+        ctx.save();
+        ctx.fillStyle = '#2458c6';
+        ctx.fillRect(x - devicePixelRatio, bbox.top, 2 * devicePixelRatio, bbox.height);
+        ctx.restore();
+      },
+    },
+  };
+}
+
 // right_knee_pitch -> R knee: eight names must fit one line of legend under a small plot.
 function shortName(joint) {
   return joint.replace(/^right_/, 'R ').replace(/^left_/, 'L ').replace(/_pitch$/, '').replace(/_/g, ' ')
@@ -92,7 +110,7 @@ const value = (digits) => (u, v) => (v == null ? '–' : v.toFixed(digits));
 // The window ends at the newest sample, and starts at 0 until the walk is older than the window.
 const windowRange = (u, min, max) => (max > WINDOW ? [max - WINDOW, max] : [0, WINDOW]);
 
-function chart(element, series, boundaries, yLabel) {
+function chart(element, series, plots, yLabel) {
   const options = {
     width: Math.max(element.clientWidth, 100),
     height: Math.max(element.clientHeight - 30, 60),
@@ -101,7 +119,7 @@ function chart(element, series, boundaries, yLabel) {
     axes: [{ label: 'simulated time (s)', size: 30, labelSize: 16 }, { label: yLabel, size: 46, labelSize: 16 }],
     legend: { live: true },  // the values under the cursor, read while hovering
     cursor: { drag: { x: false, y: false } },
-    plugins: [boundaryPlugin(boundaries)],
+    plugins: [boundaryPlugin(plots.boundaries), cursorPlugin(plots)],
   };
   const plot = new uPlot(options, [[], ...series.map(() => [])], element);
   plot.ctx.canvas.setAttribute('role', 'img');
@@ -121,6 +139,7 @@ export class LivePlots {
   constructor(totalElement, jointsElement, signalSelect, jointNames) {
     this.jointNames = jointNames;
     this.boundaries = [];
+    this.cursorTime = NaN;  // s: where the timeline's cursor is while the view is in the past
     this.total = new Columns(2);
     // Time, then every signal of every joint: the signal shown can change without losing the window.
     this.joints = new Columns(1 + SIGNAL_NAMES.length * jointNames.length);
@@ -131,7 +150,7 @@ export class LivePlots {
     this.totalElement = totalElement;
     this.jointsElement = jointsElement;
     this.totalPlot = chart(totalElement, [{ label: 'required power (W)', stroke: '#d9480f', width: 1.5, fill: 'rgba(217,72,15,0.08)' }],
-      this.boundaries, 'power (W)');
+      this, 'power (W)');
     this.signal = SIGNALS[signalSelect.value] ? signalSelect.value : 'power';
     this.jointsPlot = this.jointsChart();
     signalSelect.addEventListener('change', () => this.show(signalSelect.value));
@@ -142,7 +161,7 @@ export class LivePlots {
   jointsChart() {
     return chart(this.jointsElement, this.jointNames.map((name, i) => ({
       label: shortName(name), stroke: JOINT_COLOURS[i % JOINT_COLOURS.length], width: 1,
-    })), this.boundaries, SIGNALS[this.signal].label);
+    })), this, SIGNALS[this.signal].label);
   }
 
   fit() {
@@ -194,11 +213,37 @@ export class LivePlots {
     this.dirty = true;
   }
 
+  // The timeline's cursor at the frame at `index` of `history` (history.js): the plots show the
+  // frames of the window around it, the cursor in the middle unless the walk starts or ends
+  // nearer, with a line at it.
+  review(history, index) {
+    this.fill(history, index, WINDOW / 2);
+    this.cursorTime = history.timeAt(index);
+  }
+
+  // Live again: the window ending at the newest frame of `history`, which live frames extend.
+  resume(history) {
+    if (history.length > 0) this.fill(history, history.length - 1, 0);
+    this.cursorTime = NaN;
+    this.dirty = true;
+  }
+
+  // The frames of the walk `index` is in, from a window before it to `ahead` s after it.
+  fill(history, index, ahead) {
+    const time = history.timeAt(index);
+    let to = index;
+    while (to + 1 < history.length && history.timeAt(to + 1) >= history.timeAt(to) && history.timeAt(to + 1) <= time + ahead) to += 1;
+    const from = history.indexBefore(index, history.timeAt(to) - WINDOW);
+    this.clear();
+    for (let i = from; i <= to; ++i) this.push(history.frameAt(i));
+  }
+
   // What the plots show: {signal, x: [first, last] s of the time axis, last: the newest time
-  // plotted, or null}, for the page's diagnostic handle.
+  // plotted, or null, cursor: the timeline's cursor (s), or null}, for the page's diagnostic handle.
   shown() {
     const { min, max } = this.totalPlot.scales.x;
-    return { signal: this.signal, x: [min, max], last: Number.isFinite(this.total.last) ? this.total.last : null };
+    return { signal: this.signal, x: [min, max], last: Number.isFinite(this.total.last) ? this.total.last : null,
+      cursor: Number.isFinite(this.cursorTime) ? this.cursorTime : null };
   }
 
   // Once per drawn frame; hidden plots (the analysis view) wait until they are shown.

@@ -73,6 +73,16 @@ export class Viewer {
     return this.renderer.compileAsync(this.scene, this.camera);
   }
 
+  // A PNG of the view as it is now. The drawing buffer is not kept after it is shown
+  // (preserveDrawingBuffer costs every frame), so the view is drawn again in the same task as
+  // the canvas is read.
+  capture() {
+    this.renderer.render(this.scene, this.camera);
+    return new Promise((resolve, reject) => {
+      this.canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the 3D view could not be read as a PNG'))), 'image/png');
+    });
+  }
+
   requestRender() {
     this.dirty = true;
   }

@@ -1,0 +1,272 @@
+// The timeline under the 3D view (web/timeline.js, web/history.js) against the real server: a
+// WebSocket client of the test's own keeps every frame it receives, and the robot the page draws
+// (read from three.js through bopbop.drawnPose()) is compared with the frame of the time the
+// timeline says it shows. Then the exports: the PNG, a WebM of a span and its CSV, each parsed
+// here. One server, browser and page for the file; each test sets up what it needs.
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { after, before, describe, test } from 'node:test';
+import WebSocket from 'ws';
+import { api, launchBrowser, openPage, robotDrawn, startServer, until } from './harness.mjs';
+
+const TOLERANCE = 1e-6;
+
+// Every `state` frame of the server's stream, by its simulated time (the same bytes the page gets).
+function recordFrames(url) {
+  const frames = new Map();
+  const socket = new WebSocket(url.replace(/^http/, 'ws').replace(/\/?$/, '/ws'));
+  socket.on('message', (data) => {
+    const message = JSON.parse(String(data));
+    if (message.type === 'state') frames.set(message.time, message);
+  });
+  return { frames, close: () => socket.close(), opened: new Promise((resolve) => socket.once('open', resolve)) };
+}
+
+// The frame after `time` in the order the test's client received them.
+function nextAfter(frames, time) {
+  let found = false;
+  for (const t of frames.keys()) {
+    if (found) return t;
+    if (t === time) found = true;
+  }
+  return undefined;
+}
+
+function assertPose(drawn, frame) {
+  for (const [name, { position, orientation }] of Object.entries(frame.links)) {
+    const got = drawn[name];
+    assert.ok(got, `link ${name} drawn`);
+    [...position, ...orientation].forEach((value, i) => {
+      const actual = [...got.position, ...got.orientation][i];
+      assert.ok(Math.abs(actual - value) <= TOLERANCE, `${name}[${i}] at t = ${frame.time}: drawn ${actual}, frame ${value}`);
+    });
+  }
+}
+
+// The 4-byte PNG signature check and the IHDR's width and height (big-endian, bytes 16 to 24).
+function pngSize(bytes) {
+  assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  assert.equal(bytes.toString('latin1', 12, 16), 'IHDR');
+  return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
+}
+
+// EBML: an element id (its length marker kept), then a size (the marker taken off).
+function vint(bytes, at, keepMarker) {
+  const first = bytes[at];
+  let length = 1;
+  while (length <= 8 && !(first & (0x80 >> (length - 1)))) length += 1;
+  let value = keepMarker ? first : first & (0xff >> length);
+  for (let i = 1; i < length; ++i) value = value * 256 + bytes[at + i];
+  const unknown = !keepMarker && value === 2 ** (7 * length) - 1;
+  return { value: unknown ? Infinity : value, length };
+}
+
+const SEGMENT = 0x18538067, INFO = 0x1549a966, TIMECODE_SCALE = 0x2ad7b1, CLUSTER = 0x1f43b675, TIMECODE = 0xe7;
+const BLOCK_GROUP = 0xa0, BLOCK = 0xa1, SIMPLE_BLOCK = 0xa3;
+
+// {blocks, first, last} of a WebM: the blocks' times (s) from the clusters' timecodes and
+// the blocks' own offsets. Chromium's MediaRecorder writes no Duration, so this is its length.
+function webmTimes(bytes) {
+  let scale = 1e6, cluster = 0;  // ns per tick; the default TimecodeScale
+  const times = [];
+  const walk = (start, end) => {
+    for (let at = start; at < end;) {
+      const id = vint(bytes, at, true), size = vint(bytes, at + id.length, false);
+      const body = at + id.length + size.length, stop = Math.min(end, body + size.value);
+      if ([SEGMENT, INFO, CLUSTER, BLOCK_GROUP].includes(id.value)) walk(body, stop);
+      else if (id.value === TIMECODE_SCALE || id.value === TIMECODE) {
+        const value = bytes.readUIntBE(body, size.value);
+        if (id.value === TIMECODE) cluster = value;
+        else scale = value;
+      } else if (id.value === SIMPLE_BLOCK || id.value === BLOCK) {
+        const track = vint(bytes, body, false);
+        times.push(((cluster + bytes.readInt16BE(body + track.length)) * scale) / 1e9);
+      }
+      at = stop;
+    }
+  };
+  walk(0, bytes.length);
+  return { blocks: times.length, first: Math.min(...times), last: Math.max(...times) };
+}
+
+describe('the timeline', () => {
+  let server, browser, page, errors, stream;
+
+  before(async () => {
+    server = await startServer();
+    stream = recordFrames(server.url);
+    await stream.opened;
+    browser = await launchBrowser({ width: 1600, height: 900 });
+    ({ page, errors } = await openPage(browser.context, server.url));
+  });
+
+  after(async () => {
+    stream?.close();
+    await browser?.close();
+    await server?.stop();
+    server?.removeData();
+  });
+
+  const timeline = () => page.evaluate(() => globalThis.bopbop.timeline());
+  const drawn = () => page.evaluate(() => ({ timeline: globalThis.bopbop.timeline(), pose: globalThis.bopbop.drawnPose() }));
+
+  // The walk running at real time, the page live with at least `seconds` of history.
+  const liveWith = async (seconds) => {
+    await robotDrawn(page);
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    if (sim.walk !== 'walking') await api(server, 'POST', '/api/sim/reset');
+    if (sim.paused || sim.speed !== 1) await api(server, 'PUT', '/api/sim', { paused: false, speed: 1 });
+    if ((await timeline()).source !== 'live') await page.locator('#timeline-live').click();
+    await page.waitForFunction((s) => {
+      const t = globalThis.bopbop.timeline();
+      return t.source === 'live' && t.frames > 0 && t.end - t.start >= s && t.marks.every((m) => m.kind !== 'reset' || m.time + s < t.end);
+    }, seconds, { polling: 100, timeout: 60000 });
+  };
+
+  // Drags the cursor on the track to the frame of about `time` (s): the history grows while the
+  // mouse moves, so the drag is made again from where it landed, up to four times.
+  const dragTo = async (time) => {
+    const box = await page.locator('#timeline-track').boundingBox();
+    const y = box.y + box.height / 2;
+    for (let tries = 0; tries < 4; ++tries) {
+      const { frames, index, time: at } = await timeline();
+      if (Math.abs(at - time) < 0.1) return;
+      const x = (i) => box.x + 1 + (i / (frames - 1)) * (box.width - 2);
+      await page.mouse.move(x(index), y);
+      await page.mouse.down();
+      await page.mouse.move(x(index - (at - time) * 60), y, { steps: 4 });  // 60 frames a second at speed 1
+      await page.mouse.up();
+      await drawnAtCursor();
+    }
+  };
+
+  // Resolves once the frame the cursor is on is drawn (at the page's next animation frame).
+  const drawnAtCursor = () => page.waitForFunction(() => {
+    const t = globalThis.bopbop.timeline();
+    return t.index === t.cursor;
+  }, null, { polling: 20 });
+
+  test('scrubbed back 5 s, the drawn robot is the frame of that time; a frame forward, the next one; Live moves it again', async () => {
+    await liveWith(8);
+    await page.keyboard.press('k');
+    await drawnAtCursor();
+    const paused = await timeline();
+    assert.equal(paused.source, 'review');
+    await dragTo(paused.time - 5);
+    const back = await drawn();
+    assert.equal(back.timeline.source, 'review');
+    assert.ok(Math.abs(paused.time - back.timeline.time - 5) < 0.2, `scrubbed from ${paused.time} to ${back.timeline.time}`);
+    const frame = stream.frames.get(back.timeline.time);
+    assert.ok(frame, `the test's client got the frame of t = ${back.timeline.time}`);
+    assertPose(back.pose, frame);
+
+    await page.keyboard.press('.');
+    await page.waitForFunction((i) => globalThis.bopbop.timeline().index === i + 1, back.timeline.index);
+    const forward = await drawn();
+    assert.equal(forward.timeline.time, nextAfter(stream.frames, back.timeline.time));
+    assertPose(forward.pose, stream.frames.get(forward.timeline.time));
+
+    // Live frames do not move the robot while the view is in the past.
+    await page.waitForTimeout(300);
+    assertPose((await drawn()).pose, stream.frames.get(forward.timeline.time));
+
+    await page.locator('#timeline-live').click();
+    await page.waitForFunction((t) => globalThis.bopbop.timeline().source === 'live' && globalThis.bopbop.timeline().time > t + 1,
+      paused.time, { polling: 50 });
+    const live = await drawn();
+    const liveFrame = stream.frames.get(live.timeline.time);
+    assert.ok(liveFrame);
+    assertPose(live.pose, liveFrame);
+    assert.deepEqual(errors, []);
+  });
+
+  test('while the view is in the past the history keeps growing', async () => {
+    await liveWith(2);
+    await page.keyboard.press('k');
+    const first = await timeline();
+    await page.waitForFunction((n) => globalThis.bopbop.timeline().frames >= n + 60, first.frames, { polling: 100 });
+    const later = await timeline();
+    assert.equal(later.source, 'review');
+    assert.equal(later.index, first.index, 'the cursor stays on its frame');
+    assert.equal(later.time, first.time);
+    assert.ok(later.end > first.end);
+    await page.keyboard.press('End');
+    assert.equal((await timeline()).source, 'live');
+  });
+
+  test('the PNG is the 3D view at the canvas size', async () => {
+    await liveWith(1);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('#timeline-png').click()]);
+    assert.match(download.suggestedFilename(), /\.png$/);
+    const bytes = readFileSync(await download.path());
+    const canvas = await page.evaluate(() => ({ width: document.getElementById('scene').width, height: document.getElementById('scene').height }));
+    assert.deepEqual(pngSize(bytes), canvas);
+    assert.ok(bytes.length > 10000, `${bytes.length} bytes`);
+  });
+
+  test('a 2 s span: its WebM lasts 2 s, its CSV has the recording\'s columns and a row per frame', async () => {
+    await liveWith(4);
+    await page.keyboard.press('k');
+    await page.keyboard.press(']');       // the span ends at the newest frame
+    await page.keyboard.press('<');
+    await page.keyboard.press('<');
+    await page.keyboard.press('[');       // and starts 120 frames before
+    await page.keyboard.press('.');       // anywhere, then the end again
+    await page.keyboard.press('>');
+    await page.keyboard.press('>');
+    await page.keyboard.press(']');
+    const { span } = await timeline();
+    assert.equal(span.to - span.from, 120);
+
+    const [csvDownload] = await Promise.all([page.waitForEvent('download'), page.locator('#timeline-csv').click()]);
+    const lines = readFileSync(await csvDownload.path(), 'utf8').trimEnd().split('\n').filter((line) => !line.startsWith('#'));
+    // The server's recording CSV (api.md) has the same columns and qdd's besides.
+    await api(server, 'POST', '/api/recordings', { name: 'columns', last: 1 });
+    const recording = await fetch(new URL('/api/recordings/columns?format=csv', server.url)).then((r) => r.text());
+    const serverColumns = recording.split('\n').find((line) => !line.startsWith('#')).split(',');
+    assert.deepEqual(lines[0].split(','), serverColumns.filter((column) => !column.startsWith('qdd:')));
+    assert.equal(lines.length - 1, 121);
+    const first = lines[1].split(',').map(Number);
+    const frame = stream.frames.get(first[0]);
+    assert.ok(frame, `the span's first row, t = ${first[0]}, is a frame of the stream`);
+    assert.equal(first[lines[0].split(',').indexOf('zmp_x')], frame.zmp[0]);
+
+    const [video] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#timeline-video').click()]);
+    const bytes = readFileSync(await video.path());
+    assert.deepEqual([...bytes.subarray(0, 4)], [0x1a, 0x45, 0xdf, 0xa3]);
+    const { blocks, first: start, last } = webmTimes(bytes);
+    // 121 frames played back at 1x: 2 s, give or take a frame at each end.
+    assert.ok(blocks > 5, `${blocks} video frames`);  // as many as SwiftShader draws in 2 s on a busy machine
+    assert.ok(Math.abs(last - start - 2) < 0.3, `the video lasts ${last - start} s`);  // a frame of ~6 Hz at each end
+    assert.equal((await timeline()).index, span.to);
+    assert.deepEqual(errors, []);
+  });
+
+  test('a session: change the gait, push, scrub back over the push, return to live, the robot walks on', async () => {
+    await liveWith(2);
+    await page.locator('#period-number').fill('0.6');
+    await page.locator('#gait-apply').click();
+    await until(async () => (await timeline()).marks.some((m) => m.kind === 'gait'), { timeout: 20000, message: 'a gait mark' });
+    await page.locator('#push-y').fill('5');
+    await page.locator('#push').click();
+    await until(async () => (await timeline()).marks.some((m) => m.kind === 'push'), { message: 'a push mark' });
+    await page.waitForTimeout(1000);
+
+    await page.keyboard.press('k');
+    const push = (await timeline()).marks.findLast((m) => m.kind === 'push');
+    await dragTo(push.time - 0.5);
+    const before = await drawn();
+    assertPose(before.pose, stream.frames.get(before.timeline.time));
+    assert.ok(before.timeline.time < push.time && before.timeline.time > push.time - 1.5);
+    await page.locator('#timeline-play').click();
+    await page.waitForFunction((i) => globalThis.bopbop.timeline().index > i + 30, push.index, { polling: 50 });
+
+    await page.locator('#timeline-live').click();
+    const live = await timeline();
+    await page.waitForFunction((t) => globalThis.bopbop.timeline().time > t + 1, live.time, { polling: 100 });
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    assert.equal(sim.walk, 'walking');
+    assert.equal((await timeline()).source, 'live');
+    assert.deepEqual(errors, []);
+  });
+});
