@@ -124,11 +124,11 @@ describe('the timeline', () => {
   };
 
   // Drags the cursor on the track to the frame of about `time` (s): the history grows while the
-  // mouse moves, so the drag is made again from where it landed, up to four times.
+  // mouse moves, so the drag is made again from where it landed, up to six times.
   const dragTo = async (time) => {
     const box = await page.locator('#timeline-track').boundingBox();
     const y = box.y + box.height / 2;
-    for (let tries = 0; tries < 4; ++tries) {
+    for (let tries = 0; tries < 6; ++tries) {
       const { frames, index, time: at } = await timeline();
       if (Math.abs(at - time) < 0.1) return;
       const x = (i) => box.x + 1 + (i / (frames - 1)) * (box.width - 2);
@@ -138,6 +138,8 @@ describe('the timeline', () => {
       await page.mouse.up();
       await drawnAtCursor();
     }
+    const { time: at } = await timeline();
+    assert.ok(Math.abs(at - time) < 0.1, `dragged to t = ${at} s, not ${time} s`);
   };
 
   // Resolves once the frame the cursor is on is drawn (at the page's next animation frame).
@@ -257,7 +259,7 @@ describe('the timeline', () => {
     await dragTo(push.time - 0.5);
     const before = await drawn();
     assertPose(before.pose, stream.frames.get(before.timeline.time));
-    assert.ok(before.timeline.time < push.time && before.timeline.time > push.time - 1.5);
+    assert.ok(before.timeline.time < push.time && before.timeline.time > push.time - 1.5, JSON.stringify([before.timeline, push]));
     await page.locator('#timeline-play').click();
     await page.waitForFunction((i) => globalThis.bopbop.timeline().index > i + 30, push.index, { polling: 50 });
 
