@@ -139,10 +139,6 @@ export class FrameHistory {
     return this.time[this.slot(index)];
   }
 
-  stepAt(index) {
-    return this.step[this.slot(index)];
-  }
-
   slot(index) {
     return (this.first + index) % this.capacity;
   }

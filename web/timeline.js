@@ -32,6 +32,7 @@ export class Timeline {
     this.spanVideo = false;     // the video stops at the span's end
     this.lastTick = NaN;
     this.shownLabel = '';
+    this.trackDrawn = '';       // what the track was drawn from, so that a still page draws nothing
     this.bindControls();
   }
 
@@ -171,10 +172,11 @@ export class Timeline {
     return this.mode === 'live' ? this.shown.pushed - 1 : this.position;
   }
 
-  // The span to export as indices of the history shown: the span set, else all it holds.
+  // The span to export as indices of the history shown: the span set (what is still held of
+  // it), else all it holds.
   exportRange() {
     const first = this.shown.first;
-    if (this.span && this.span.from >= first) return { from: this.span.from - first, to: this.span.to - first };
+    if (this.span && this.span.to >= first) return { from: Math.max(0, this.span.from - first), to: this.span.to - first };
     return { from: 0, to: this.shown.length - 1 };
   }
 
@@ -192,12 +194,12 @@ export class Timeline {
   async toggleVideo() {
     if (this.recorder) return this.stopVideo();
     this.recorder = new VideoRecorder(this.view.viewer.canvas, DISPLAY_RATE);
-    this.spanVideo = this.span !== null && this.span.from >= this.shown.first;
+    this.spanVideo = this.span !== null && this.span.to >= this.shown.first;
     if (this.spanVideo) {
       this.review();
-      this.position = this.span.from;
+      this.position = this.clampSerial(this.span.from);
       this.playing = false;
-      this.drawSerial(this.span.from);
+      this.drawSerial(this.position);
     }
     await this.recorder.start();
     if (this.spanVideo) this.playing = true;
@@ -274,7 +276,11 @@ export class Timeline {
     const width = Math.round(track.clientWidth * devicePixelRatio), height = Math.round(track.clientHeight * devicePixelRatio);
     if (width === 0) return;  // hidden (the analysis tab)
     if (track.width !== width || track.height !== height) Object.assign(track, { width, height });
-    const ctx = track.getContext('2d'), history = this.shown;
+    const history = this.shown, cursor = this.mode === 'live' ? history.length - 1 : this.drawnSerial - history.first;
+    const drawn = `${this.mode} ${width} ${height} ${history.pushed} ${history.marked} ${cursor} ${this.span?.from} ${this.span?.to}`;
+    if (drawn === this.trackDrawn) return;
+    this.trackDrawn = drawn;
+    const ctx = track.getContext('2d');
     const x = (index) => (history.length > 1 ? (index / (history.length - 1)) * (width - 2) + 1 : width - 1);
     ctx.clearRect(0, 0, width, height);
     ctx.fillStyle = '#e8ebf0';
@@ -289,7 +295,6 @@ export class Timeline {
       const tall = mark.kind === 'step' ? 0.3 : 0;
       ctx.fillRect(Math.round(x(index)), height * tall, Math.max(1, devicePixelRatio), height * (1 - 2 * tall));
     });
-    const cursor = this.mode === 'live' ? history.length - 1 : this.drawnSerial - history.first;
     ctx.fillStyle = '#2458c6';
     ctx.fillRect(Math.round(x(cursor)) - devicePixelRatio, 0, 2 * devicePixelRatio, height);
   }
