@@ -11,6 +11,9 @@ const WALK = ['walking', 'falling', 'fallen'];
 const POSE = 7;      // numbers per link: x, y, z (m), then w, x, y, z of the unit quaternion
 const MARKS = 1024;  // marks kept: a step every 0.3 s or more is 400 in 120 s
 export const JOINT_FIELDS = ['q', 'qd', 'torque', 'joint_power'];  // by joint name, in this order
+// What frameAt() fills besides the time, step, states, power and points: the links' poses, the
+// joints' values. Redrawing the ground marks over many frames needs neither for most of them.
+export const PARTS = { POSES: 1, JOINTS: 2, ALL: 3, POINTS: 0 };
 
 export class FrameHistory {
   // model: GET /api/model (its links and joints name the frames' fields); capacity: frames kept,
@@ -139,6 +142,10 @@ export class FrameHistory {
     return this.time[this.slot(index)];
   }
 
+  stepAt(index) {
+    return this.step[this.slot(index)];
+  }
+
   slot(index) {
     return (this.first + index) % this.capacity;
   }
@@ -159,8 +166,9 @@ export class FrameHistory {
   }
 
   // The frame at `index` (0: the oldest held), shaped like a `state` message. The object is
-  // reused: the next call overwrites it.
-  frameAt(index) {
+  // reused: the next call overwrites it. `parts` (PARTS) leaves out the poses or the joints'
+  // values, which then hold those of an earlier call.
+  frameAt(index, parts = PARTS.ALL) {
     const slot = this.slot(index), frame = this.frame, flags = 5 * slot;
     frame.time = this.time[slot];
     frame.index = this.index[slot];
@@ -174,8 +182,8 @@ export class FrameHistory {
     loadVector(frame.zmp, this.points, 9 * slot, 3);
     loadVector(frame.com, this.points, 9 * slot + 3, 3);
     loadVector(frame.pen, this.points, 9 * slot + 6, 3);
-    this.loadPoses(slot, frame.links);
-    this.loadJoints(slot, frame);
+    if (parts & PARTS.POSES) this.loadPoses(slot, frame.links);
+    if (parts & PARTS.JOINTS) this.loadJoints(slot, frame);
     return frame;
   }
 

@@ -11,7 +11,7 @@ import { FallNotice } from './fall.js';
 import { clearUnreachable } from './errors.js';
 import { Ghost } from './ghost.js';
 import { bindShortcuts } from './keyboard.js';
-import { FrameHistory } from './history.js';
+import { FrameHistory, PARTS } from './history.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
 import { LivePlots } from './plots.js';
@@ -173,11 +173,11 @@ class LiveView {
   // rest drawn at `to`: a frame of the past drawn as a live one is, without the live plots.
   // The robot is placed only where the marks read it (a step's first frame) and at `to`.
   drawSpan(history, from, to) {
-    let step = NaN, frame;
+    let frame;
     for (let i = from; i <= to; ++i) {
-      frame = history.frameAt(i);
-      if (i === to || frame.step !== step) this.robot.apply(frame);
-      step = frame.step;
+      const placed = i === to || i === from || history.stepAt(i) !== history.stepAt(i - 1);
+      frame = history.frameAt(i, placed ? PARTS.POSES : PARTS.POINTS);
+      if (placed) this.robot.apply(frame);
       this.marks.apply(frame);
     }
     this.ghost.follow(frame);

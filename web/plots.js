@@ -4,6 +4,7 @@
 // columns; the charts are redrawn at most once per displayed frame, whatever the message rate.
 // Only a walk is plotted: the plots stop where BopBop falls, and start again from its reset.
 import uPlot from 'uplot';
+import { PARTS } from './history.js';
 
 const WINDOW = 6;    // s of simulation time shown
 const CAPACITY = 1024;  // samples kept in view: 6 s at up to 170 Hz
@@ -235,7 +236,7 @@ export class LivePlots {
     while (to + 1 < history.length && history.timeAt(to + 1) >= history.timeAt(to) && history.timeAt(to + 1) <= time + ahead) to += 1;
     const from = history.indexBefore(index, history.timeAt(to) - WINDOW);
     this.clear();
-    for (let i = from; i <= to; ++i) this.push(history.frameAt(i));
+    for (let i = from; i <= to; ++i) this.push(history.frameAt(i, PARTS.JOINTS));
   }
 
   // What the plots show: {signal, x: [first, last] s of the time axis, last: the newest time

@@ -123,14 +123,13 @@ describe('the timeline', () => {
     }, seconds, { polling: 100, timeout: 60000 });
   };
 
-  // Drags the cursor on the track to the frame of about `time` (s): the history grows while the
-  // mouse moves, so the drag is made again from where it landed, up to six times.
+  // Drags the cursor on the track to the frame of about `time` (s), then steps with the keys the
+  // frames left: the history grows while the mouse moves, so a drag lands near, not on it.
   const dragTo = async (time) => {
     const box = await page.locator('#timeline-track').boundingBox();
     const y = box.y + box.height / 2;
-    for (let tries = 0; tries < 6; ++tries) {
+    for (let tries = 0; tries < 2; ++tries) {
       const { frames, index, time: at } = await timeline();
-      if (Math.abs(at - time) < 0.1) return;
       const x = (i) => box.x + 1 + (i / (frames - 1)) * (box.width - 2);
       await page.mouse.move(x(index), y);
       await page.mouse.down();
@@ -138,8 +137,12 @@ describe('the timeline', () => {
       await page.mouse.up();
       await drawnAtCursor();
     }
+    const frames = Math.round(((await timeline()).time - time) * 60);
+    for (let i = 0; i < Math.floor(Math.abs(frames) / 60); ++i) await page.keyboard.press(frames > 0 ? '<' : '>');
+    for (let i = 0; i < Math.abs(frames) % 60; ++i) await page.keyboard.press(frames > 0 ? ',' : '.');
+    await drawnAtCursor();
     const { time: at } = await timeline();
-    assert.ok(Math.abs(at - time) < 0.1, `dragged to t = ${at} s, not ${time} s`);
+    assert.ok(Math.abs(at - time) < 0.05, `dragged to t = ${at} s, not ${time} s`);
   };
 
   // Resolves once the frame the cursor is on is drawn (at the page's next animation frame).
