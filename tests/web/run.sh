@@ -18,4 +18,4 @@ done
 [[ -x ${CHROMIUM:-/usr/bin/chromium} ]] || { echo "web tests: no chromium at ${CHROMIUM:-/usr/bin/chromium} (scripts/setup installs Debian's)" >&2; exit 1; }
 
 cd "$here"
-exec node --test --test-reporter=spec frontend.test.mjs preview.test.mjs token.test.mjs bundle.test.mjs timeline.test.mjs
+exec node --test --test-reporter=spec frontend.test.mjs preview.test.mjs token.test.mjs bundle.test.mjs history.test.mjs timeline.test.mjs
