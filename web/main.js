@@ -31,10 +31,11 @@ const connection = new ConnectionIndicator($('connection'));
 const metrics = new Metrics();
 
 // The page's diagnostic handle, for the browser tests and for a person in the console.
-// camera(), plots(), preview(), timeline() and drawnPose() are set once the view is built.
+// camera(), plots(), preview(), timeline(), drawnPose() and replayFrames() are set once the view
+// is built.
 const diagnostics = {
   metrics: (since) => metrics.summary(since), camera: () => null, plots: () => null, preview: () => null,
-  timeline: () => null, drawnPose: () => null,
+  timeline: () => null, drawnPose: () => null, replayFrames: () => null,
 };
 const HISTORY_FRAMES = 7200;  // 120 s of frames at the display rate (60 Hz)
 globalThis.bopbop = diagnostics;
@@ -413,6 +414,12 @@ async function start() {
   const timeline = buildTimeline(model, view, controls);
   diagnostics.timeline = () => timeline.state();
   diagnostics.drawnPose = () => view.drawnPose();
+  // frames: `state` messages, replayed as a recording is (docs/web.md, "The timeline").
+  diagnostics.replayFrames = (frames, about) => {
+    const history = new FrameHistory(model, frames.length);
+    for (const frame of frames) history.push(frame);
+    timeline.replay(history, about);
+  };
   wireStream(stream, view, controls, timeline);
   metrics.mark('built');
   bindKeys(view, controls, timeline);

@@ -17,7 +17,9 @@ function recordFrames(url) {
   const socket = new WebSocket(url.replace(/^http/, 'ws').replace(/\/?$/, '/ws'));
   socket.on('message', (data) => {
     const message = JSON.parse(String(data));
-    if (message.type === 'state') frames.set(message.time, message);
+    if (message.type !== 'state') return;
+    frames.delete(message.time);  // a time seen again (after a reset) goes last, in the order received
+    frames.set(message.time, message);
   });
   return { frames, close: () => socket.close(), opened: new Promise((resolve) => socket.once('open', resolve)) };
 }
@@ -244,6 +246,28 @@ describe('the timeline', () => {
     assert.ok(blocks > 5, `${blocks} video frames`);  // as many as SwiftShader draws in 2 s on a busy machine
     assert.ok(Math.abs(last - start - 2) < 0.3, `the video lasts ${last - start} s`);  // a frame of ~6 Hz at each end
     assert.equal((await timeline()).index, span.to);
+    assert.deepEqual(errors, []);
+  });
+
+  test('frames replayed as a recording is: the label says so, the robot is drawn from them, Live goes back', async () => {
+    await liveWith(3);
+    const frames = [...stream.frames.values()].slice(-120);
+    await page.evaluate((f) => globalThis.bopbop.replayFrames(f, { name: 'mine' }), frames);
+    assert.equal((await timeline()).source, 'replay');
+    await until(async () => (await page.locator('#timeline-status').textContent()).startsWith('Replaying mine'), { message: 'the label' });
+    // It plays from its start to its end and stops there, while the live frames go on arriving.
+    await page.waitForFunction(() => globalThis.bopbop.timeline().playing === false, null, { polling: 50, timeout: 20000 });
+    const end = await drawn();
+    assert.deepEqual([end.timeline.source, end.timeline.frames, end.timeline.index], ['replay', 120, 119]);
+    assertPose(end.pose, frames[119]);
+    await page.keyboard.press(',');
+    await drawnAtCursor();
+    const back = await drawn();
+    assert.equal(back.timeline.time, frames[118].time);
+    assertPose(back.pose, frames[118]);
+    await page.locator('#timeline-live').click();
+    await page.waitForFunction((t) => globalThis.bopbop.timeline().source === 'live' && globalThis.bopbop.timeline().time > t,
+      frames[119].time, { polling: 50 });
     assert.deepEqual(errors, []);
   });
 
