@@ -212,6 +212,14 @@ export class Timeline {
     download(await recorder.stop(), `bopbop-${this.fileTime()}.webm`);
   }
 
+  // A browser without MediaRecorder or WebM, or a canvas it cannot read: nothing is downloaded,
+  // and the console says why.
+  exportFailed(what, error) {
+    this.recorder = null;
+    this.spanVideo = false;
+    console.warn(`BopBop: the ${what} could not be made:`, error);
+  }
+
   fileTime() {
     return `${this.mode === 'replay' ? `${this.name}-` : ''}t${this.drawnTime.toFixed(2)}`;
   }
@@ -241,8 +249,8 @@ export class Timeline {
     live.addEventListener('click', () => this.live());
     from.addEventListener('click', () => this.spanFrom());
     to.addEventListener('click', () => this.spanTo());
-    png.addEventListener('click', () => this.exportPng());
-    video.addEventListener('click', () => this.toggleVideo());
+    png.addEventListener('click', () => this.exportPng().catch((error) => this.exportFailed('picture', error)));
+    video.addEventListener('click', () => this.toggleVideo().catch((error) => this.exportFailed('video', error)));
     csv.addEventListener('click', () => this.exportCsv());
     this.bindTrack();
   }
