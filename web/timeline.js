@@ -6,7 +6,6 @@
 // what the video and the CSV export.
 import { csvOf, download, VideoRecorder } from './export.js';
 
-export const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 4];
 const DISPLAY_RATE = 60;     // frames per s of wall time: the stream's display rate (api.md)
 const TRAIL_FRAMES = 1800;   // frames drawn again into the ground marks on a jump: the pen trail's length (marks.js)
 const MARK_COLOURS = { step: '#9aa4b2', gait: '#e89a00', push: '#c0262d', reset: '#1d2330', fall: '#8a2be2' };
@@ -80,6 +79,7 @@ export class Timeline {
     this.drawnSerial = NaN;
     this.span = null;
     this.spanStart = NaN;
+    this.spanVideo = false;  // a video being made goes on until stopped
   }
 
   // Into review at the newest live frame, when the view is live.
@@ -131,7 +131,7 @@ export class Timeline {
     if (this.spanVideo && this.position >= this.span.to) {
       this.position = this.span.to;
       this.playing = false;
-      this.stopVideo();
+      this.stopVideo().catch((error) => this.exportFailed('video', error));
     } else if (this.position >= this.shown.pushed - 1) {
       if (this.mode === 'review') this.live();
       else this.playing = false;
@@ -193,14 +193,15 @@ export class Timeline {
   // from now until the button is pressed again.
   async toggleVideo() {
     if (this.recorder) return this.stopVideo();
+    const span = this.span !== null && this.span.to >= this.shown.first ? this.span : null;
     this.recorder = new VideoRecorder(this.view.viewer.canvas, DISPLAY_RATE);
-    this.spanVideo = this.span !== null && this.span.to >= this.shown.first;
-    if (this.spanVideo) {
-      this.review();
-      this.position = this.clampSerial(this.span.from);
-      this.playing = false;
+    if (span) {
+      this.pause();  // a span set while live: its frames are played back, not the live ones
+      this.span = span;
+      this.position = this.clampSerial(span.from);
       this.drawSerial(this.position);
     }
+    this.spanVideo = span !== null;
     await this.recorder.start();
     if (this.spanVideo) this.playing = true;
   }

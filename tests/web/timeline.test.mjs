@@ -249,6 +249,21 @@ describe('the timeline', () => {
     assert.deepEqual(errors, []);
   });
 
+  test('a span set while live is played back into its video', async () => {
+    await liveWith(1);
+    await page.keyboard.press('[');
+    await page.waitForTimeout(1000);
+    await page.keyboard.press(']');
+    const { span, source } = await timeline();
+    assert.equal(source, 'live');
+    const [video] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#timeline-video').click()]);
+    const { first: start, last } = webmTimes(readFileSync(await video.path()));
+    const expected = (span.to - span.from) / 60;
+    assert.ok(Math.abs(last - start - expected) < 0.3, `the video lasts ${last - start} s, the span ${expected} s`);
+    assert.equal((await timeline()).source, 'review');
+    assert.deepEqual(errors, []);
+  });
+
   test('frames replayed as a recording is: the label says so, the robot is drawn from them, Live goes back', async () => {
     await liveWith(3);
     const frames = [...stream.frames.values()].slice(-120);
