@@ -32,12 +32,20 @@ export class Timeline {
     this.lastTick = NaN;
     this.shownLabel = '';
     this.trackDrawn = '';       // what the track was drawn from, so that a still page draws nothing
+    this.sourceListeners = [];
     this.bindControls();
   }
 
   // 'live' | 'review' | 'replay'.
   source() {
     return this.mode;
+  }
+
+  // listener(source) when the view changes source ('live', 'review', 'replay'): e.g. a replay's
+  // panel hidden once the view is live again.
+  onSource(listener) {
+    this.sourceListeners.push(listener);
+    return this;
   }
 
   // frame: a live `state` message. Kept in the live history; drawn only when the view is live.
@@ -73,6 +81,7 @@ export class Timeline {
   }
 
   enter(mode, history) {
+    const changed = mode !== this.mode;
     this.mode = mode;
     this.shown = history;
     this.playing = false;
@@ -80,6 +89,7 @@ export class Timeline {
     this.span = null;
     this.spanStart = NaN;
     this.spanVideo = false;  // a video being made goes on until stopped
+    if (changed) for (const listener of this.sourceListeners) listener(mode);
   }
 
   // Into review at the newest live frame, when the view is live.
