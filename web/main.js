@@ -18,6 +18,8 @@ import { LivePlots } from './plots.js';
 import { Presets } from './presets.js';
 import { Preview } from './preview.js';
 import { PreviewSummary } from './preview_summary.js';
+import { historyOf } from './recording.js';
+import { Recordings } from './recordings.js';
 import { Robot } from './robot.js';
 import { SimControls } from './sim.js';
 import { SoleDrawing } from './sole_drawing.js';
@@ -240,6 +242,8 @@ class Controls {
       onAccepted: () => $('summary').scrollIntoView({ block: 'nearest' }),
     });
     this.presets = new Presets($('presets'), this.gait);
+    this.onReplay = () => {};  // (recording, name): set by the timeline
+    this.recordings = new Recordings($('recordings'), $('scene'), (recording, name) => this.onReplay(recording, name));
     this.sim = new SimControls($('sim'), openapi);
     this.fall = new FallNotice($('tipping'), () => this.sim.reset());
     this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
@@ -316,6 +320,10 @@ function buildTimeline(model, view, controls) {
   const ids = ['play', 'back', 'forward', 'speed', 'live', 'status', 'from', 'to', 'png', 'video', 'csv', 'track'];
   const timeline = new Timeline(Object.fromEntries(ids.map((id) => [id, $(`timeline-${id}`)])), view, history);
   view.viewer.beforeRender.push((now) => timeline.tick(now));
+  controls.onReplay = (recording, name) => timeline.replay(historyOf(model, recording), { name, gait: recording.gaits[0]?.gait });
+  timeline.onSource((source) => {
+    if (source !== 'replay') controls.recordings.live();
+  });
   controls.sim.onPushed = ({ applied }) => {
     if (history.length > 0) history.mark(history.timeAt(history.length - 1), 'push', `push [${applied.force.join(', ')}] N, ${applied.duration} s`);
   };
@@ -339,6 +347,7 @@ function wireStream({ client, session }, view, controls, timeline) {
         view.clear();
         timeline.clearLive();
         controls.presets.reload();
+        controls.recordings.reload();
       }
       controls.refreshGait();
     })
@@ -411,15 +420,12 @@ async function start() {
   diagnostics.preview = () => controls.preview.state();
   controls.showGait(liveGait);
   controls.presets.reload();
+  controls.recordings.reload();
   const timeline = buildTimeline(model, view, controls);
   diagnostics.timeline = () => timeline.state();
   diagnostics.drawnPose = () => view.drawnPose();
   // frames: `state` messages, replayed as a recording is (docs/web.md, "The timeline").
-  diagnostics.replayFrames = (frames, about) => {
-    const history = new FrameHistory(model, frames.length);
-    for (const frame of frames) history.push(frame);
-    timeline.replay(history, about);
-  };
+  diagnostics.replayFrames = (frames, about) => timeline.replay(historyOf(model, { states: frames, events: [] }), about);
   wireStream(stream, view, controls, timeline);
   metrics.mark('built');
   bindKeys(view, controls, timeline);

@@ -26,7 +26,7 @@ function gaitText(gait) {
 }
 
 export class Recordings {
-  // replay(states, {name, gaits, events}): hands a recording to the timeline.
+  // replay(recording, name): hands a recording (readRecording's) to the timeline.
   constructor(section, dropZone, replay) {
     this.section = section;
     this.replay = replay;
@@ -159,7 +159,7 @@ export class Recordings {
     this.walked.querySelector('ul').replaceChildren(...items);
     this.walked.querySelector('span').textContent = name;
     this.walked.hidden = false;
-    this.replay(recording.states, { name, gaits: recording.gaits, events: recording.events });
+    this.replay(recording, name);
     this.status.textContent = `Replaying ${name}: ${recording.states.length} frames.`;
   }
 

@@ -286,6 +286,70 @@ describe('the timeline', () => {
     assert.deepEqual(errors, []);
   });
 
+  // The Recordings card: keep the last 2 s on the server, Replay it from the list.
+  const keepAndReplay = async (name) => {
+    await page.locator('#recording-name').fill(name);
+    await page.locator('#recording-last').fill('2');
+    await page.locator('#recording-keep').click();
+    const item = page.locator(`#recording-list li[data-name="${name}"]`);
+    await item.waitFor({ timeout: 20000 });
+    await item.getByRole('button', { name: 'Replay' }).click();
+    await page.waitForFunction(() => globalThis.bopbop.timeline().source === 'replay', null, { polling: 50, timeout: 20000 });
+  };
+
+  test('a recording kept on the server replays with the poses the live run had, its gaits listed read-only', async () => {
+    await liveWith(3);
+    await keepAndReplay('kept-1');
+    assert.match(await page.locator('#timeline-status').textContent(), /^Replaying kept-1/);
+    assert.equal(await page.locator('#recording-walked').isHidden(), false);
+    assert.match(await page.locator('#recording-walked li').first().textContent(), /0\.75 s, 0\.204 m/);
+    await page.keyboard.press('k');  // paused where it is
+    for (const key of [',', ',', '.', '<']) {
+      await page.keyboard.press(key);
+      await drawnAtCursor();
+      const { timeline: at, pose } = await drawn();
+      const live = stream.frames.get(at.time);
+      assert.ok(live, `the test's client saw a frame at ${at.time}`);
+      assertPose(pose, live);
+    }
+    const replayed = await timeline();
+    assert.ok(replayed.frames >= 110 && replayed.frames <= 120, `${replayed.frames} frames in 2 s`);
+    await page.locator('#timeline-live').click();
+    await page.waitForFunction(() => globalThis.bopbop.timeline().source === 'live', null, { polling: 50 });
+    assert.equal(await page.locator('#recording-walked').isHidden(), true);
+    assert.deepEqual(errors, []);
+  });
+
+  test('an .mcap file opened or dropped replays; one cut short, damaged or not MCAP is refused, saying why, and the view stays live', async () => {
+    await liveWith(3);
+    const kept = await api(server, 'POST', '/api/recordings', { name: 'kept-2', last: 1 });
+    assert.equal(kept.status, 201);
+    const bytes = Buffer.from(await (await fetch(new URL('/api/recordings/kept-2', server.url))).arrayBuffer());
+    const error = page.locator('#recordings .error[data-field=""]');
+    const cases = [
+      ['cut.mcap', bytes.subarray(0, bytes.length - 100), /cut short/],
+      ['text.mcap', Buffer.from('{"type": "state"}\n'.repeat(20)), /not an MCAP file/],
+      ['damaged.mcap', Buffer.concat([bytes.subarray(0, 9), Buffer.alloc(8, 0xff), bytes.subarray(17)]), /runs past the end of the file/],
+    ];
+    for (const [name, buffer, reason] of cases) {
+      await page.locator('#recording-file').setInputFiles({ name, mimeType: 'application/octet-stream', buffer });
+      await until(async () => reason.test(await error.textContent()), { message: `${name} refused: ${await error.textContent()}` });
+      assert.equal((await timeline()).source, 'live', name);
+    }
+    // Dropped on the 3D view: a DataTransfer holding the file, as a drag from the desktop makes.
+    const transfer = await page.evaluateHandle((data) => {
+      const dt = new globalThis.DataTransfer();  // in the page
+      dt.items.add(new globalThis.File([new Uint8Array(data)], 'kept-2.mcap'));
+      return dt;
+    }, [...bytes]);
+    await page.locator('#scene').dispatchEvent('drop', { dataTransfer: transfer });
+    await page.waitForFunction(() => globalThis.bopbop.timeline().source === 'replay', null, { polling: 50, timeout: 20000 });
+    assert.equal(await error.textContent(), '');
+    assert.match(await page.locator('#timeline-status').textContent(), /^Replaying kept-2\.mcap/);
+    await page.locator('#timeline-live').click();
+    await page.waitForFunction(() => globalThis.bopbop.timeline().source === 'live', null, { polling: 50 });
+  });
+
   test('a session: change the gait, push, scrub back over the push, return to live, the robot walks on', async () => {
     await liveWith(2);
     await page.locator('#period-number').fill('0.6');
