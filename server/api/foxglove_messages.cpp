@@ -22,12 +22,16 @@ constexpr double kSoleThickness = 0.002;  // m, the support sole's box
 constexpr double kPenThickness = 0.004;   // m, the trail's line
 constexpr double kPushScale = 0.005;      // m of arrow per N
 
+Eigen::Quaterniond orientation_of(const LinkPose& p) {
+  return Eigen::Quaterniond(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3]).normalized();
+}
+
+Vec3 position_of(const LinkPose& p) { return Vec3(p.position[0], p.position[1], p.position[2]); }
+
 Pose pose_of(const LinkPose& p) {
   Pose pose = Pose::Identity();
-  pose.translation() = Vec3(p.position[0], p.position[1], p.position[2]);
-  pose.linear() = Eigen::Quaterniond(p.orientation[0], p.orientation[1], p.orientation[2], p.orientation[3])
-                      .normalized()
-                      .toRotationMatrix();
+  pose.translation() = position_of(p);
+  pose.linear() = orientation_of(p).toRotationMatrix();
   return pose;
 }
 
@@ -127,14 +131,20 @@ std::string FoxgloveWriter::transforms(const Frame& f) const {
   json.raw("{\"transforms\":[");
   for (std::size_t l = 0; l < f.links.size() && l < link_names_.size(); ++l) {
     const int parent = parent_[l];
-    const Pose relative = parent < 0 ? pose_of(f.links[l]) : pose_of(f.links[parent]).inverse() * pose_of(f.links[l]);
+    // The child's pose in the parent's frame: q = q_p* q_c, t = q_p* (p_c - p_p) q_p.
+    const Eigen::Quaterniond child = orientation_of(f.links[l]);
+    Eigen::Quaterniond q = child;
+    Vec3 t = position_of(f.links[l]);
+    if (parent >= 0) {
+      const Eigen::Quaterniond to_parent = orientation_of(f.links[parent]).conjugate();
+      q = to_parent * child;
+      t = to_parent * (t - position_of(f.links[parent]));
+    }
     if (l) json.raw(",");
     json.raw("{\"timestamp\":").time(time).raw(",\"parent_frame_id\":");
     json.raw(parent < 0 ? std::string("\"world\"") : link_names_[parent])
         .raw(",\"child_frame_id\":")
         .raw(link_names_[l]);
-    const Eigen::Quaterniond q(relative.linear());
-    const Vec3& t = relative.translation();
     json.raw(",\"translation\":").xyz({t.x(), t.y(), t.z()});
     json.raw(",\"rotation\":{\"x\":").number(q.x()).raw(",\"y\":").number(q.y());
     json.raw(",\"z\":").number(q.z()).raw(",\"w\":").number(q.w()).raw("}}");
