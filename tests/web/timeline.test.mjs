@@ -66,7 +66,7 @@ function vint(bytes, at, keepMarker) {
 const SEGMENT = 0x18538067, INFO = 0x1549a966, TIMECODE_SCALE = 0x2ad7b1, CLUSTER = 0x1f43b675, TIMECODE = 0xe7;
 const BLOCK_GROUP = 0xa0, BLOCK = 0xa1, SIMPLE_BLOCK = 0xa3;
 
-// {blocks, first, last} of a WebM: the blocks' times (s) from the clusters' timecodes and
+// {blocks, first, last, gap} of a WebM: the blocks' times (s) from the clusters' timecodes and
 // the blocks' own offsets. Chromium's MediaRecorder writes no Duration, so this is its length.
 function webmTimes(bytes) {
   let scale = 1e6, cluster = 0;  // ns per tick; the default TimecodeScale
@@ -88,7 +88,15 @@ function webmTimes(bytes) {
     }
   };
   walk(0, bytes.length);
-  return { blocks: times.length, first: Math.min(...times), last: Math.max(...times) };
+  const sorted = [...times].sort((a, b) => a - b);
+  const gap = Math.max(0, ...sorted.slice(1).map((t, i) => t - sorted[i]));
+  return { blocks: times.length, first: sorted[0], last: sorted.at(-1), gap };
+}
+
+// How far a video's length may be from its span's: a frame at each end, as often as the page
+// draws one (SwiftShader on a busy machine: every 0.15 to 0.5 s), and never less than 0.3 s.
+function slack({ gap }) {
+  return Math.max(0.3, 2 * gap);
 }
 
 describe('the timeline', () => {
@@ -241,10 +249,11 @@ describe('the timeline', () => {
     const [video] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#timeline-video').click()]);
     const bytes = readFileSync(await video.path());
     assert.deepEqual([...bytes.subarray(0, 4)], [0x1a, 0x45, 0xdf, 0xa3]);
-    const { blocks, first: start, last } = webmTimes(bytes);
+    const times = webmTimes(bytes);
+    const { blocks, first: start, last } = times;
     // 121 frames played back at 1x: 2 s, give or take a frame at each end.
     assert.ok(blocks > 5, `${blocks} video frames`);  // as many as SwiftShader draws in 2 s on a busy machine
-    assert.ok(Math.abs(last - start - 2) < 0.3, `the video lasts ${last - start} s`);  // a frame of ~6 Hz at each end
+    assert.ok(Math.abs(last - start - 2) < slack(times), `the video lasts ${last - start} s, its frames up to ${times.gap} s apart`);
     assert.equal((await timeline()).index, span.to);
     assert.deepEqual(errors, []);
   });
@@ -257,9 +266,11 @@ describe('the timeline', () => {
     const { span, source } = await timeline();
     assert.equal(source, 'live');
     const [video] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), page.locator('#timeline-video').click()]);
-    const { first: start, last } = webmTimes(readFileSync(await video.path()));
+    const times = webmTimes(readFileSync(await video.path()));
+    const { first: start, last } = times;
     const expected = (span.to - span.from) / 60;
-    assert.ok(Math.abs(last - start - expected) < 0.3, `the video lasts ${last - start} s, the span ${expected} s`);
+    assert.ok(Math.abs(last - start - expected) < slack(times),
+      `the video lasts ${last - start} s, the span ${expected} s, its frames up to ${times.gap} s apart`);
     assert.equal((await timeline()).source, 'review');
     assert.deepEqual(errors, []);
   });
