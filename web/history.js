@@ -28,7 +28,7 @@ export class FrameHistory {
     this.step = column(1);
     this.flags = column(5);    // support foot, walk state (indices of SUPPORT, WALK), paused, tipping, speed
     this.power = column(1);    // W
-    this.points = column(9);   // zmp, com, pen (m)
+    this.points = column(12);  // zmp, com, pen (m), push (N)
     this.poses = column(POSE * this.linkNames.length);
     this.joints = JOINT_FIELDS.map(() => column(this.jointNames.length));
     this.pushed = 0;           // frames pushed since made; frame `serial` is the pushed-th
@@ -53,7 +53,7 @@ export class FrameHistory {
       type: 'state', index: 0, time: 0, step: 0, support_foot: 'right', paused: false, speed: 1, walk: 'walking', tipping: false,
       ...Object.fromEntries(JOINT_FIELDS.map((field) => [field, byName(this.jointNames, () => 0)])),
       links: byName(this.linkNames, () => ({ position: [0, 0, 0], orientation: [1, 0, 0, 0] })),
-      zmp: [0, 0, 0], com: [0, 0, 0], pen: [0, 0, 0], power: 0,
+      zmp: [0, 0, 0], com: [0, 0, 0], pen: [0, 0, 0], push: [0, 0, 0], power: 0,
     };
   }
 
@@ -85,9 +85,10 @@ export class FrameHistory {
     this.flags[flags + 3] = frame.tipping ? 1 : 0;
     this.flags[flags + 4] = frame.speed;
     this.power[slot] = frame.power ?? NaN;  // null: not finite (api.md)
-    storeVector(this.points, 9 * slot, frame.zmp, 3);
-    storeVector(this.points, 9 * slot + 3, frame.com, 3);
-    storeVector(this.points, 9 * slot + 6, frame.pen, 3);
+    storeVector(this.points, 12 * slot, frame.zmp, 3);
+    storeVector(this.points, 12 * slot + 3, frame.com, 3);
+    storeVector(this.points, 12 * slot + 6, frame.pen, 3);
+    storeVector(this.points, 12 * slot + 9, frame.push, 3);
     this.storePoses(slot, frame.links);
     this.storeJoints(slot, frame);
   }
@@ -109,12 +110,15 @@ export class FrameHistory {
   }
 
   // What a frame tells by differing from the one before: a step boundary, a reset (the time
-  // going back), the walk's fall.
+  // going back), a push starting (whoever made it), the walk's fall.
   markChanges(previous, slot, frame) {
     if (previous < 0) return;
     const before = previous % this.capacity;
     if (frame.time < this.time[before]) this.mark(frame.time, 'reset', 'reset');
     else if (frame.step !== this.step[before]) this.mark(frame.time, 'step', `step ${frame.step} (${frame.support_foot})`);
+    if (pushing(this.points, 12 * slot + 9) && !pushing(this.points, 12 * before + 9)) {
+      this.mark(frame.time, 'push', `push [${frame.push.map((f) => Number(f.toFixed(1))).join(', ')}] N`);
+    }
     if (frame.walk === 'falling' && this.flags[5 * before + 1] === 0) this.mark(frame.time, 'fall', 'falling');
   }
 
@@ -179,9 +183,10 @@ export class FrameHistory {
     frame.tipping = this.flags[flags + 3] === 1;
     frame.speed = this.flags[flags + 4];
     frame.power = this.power[slot];
-    loadVector(frame.zmp, this.points, 9 * slot, 3);
-    loadVector(frame.com, this.points, 9 * slot + 3, 3);
-    loadVector(frame.pen, this.points, 9 * slot + 6, 3);
+    loadVector(frame.zmp, this.points, 12 * slot, 3);
+    loadVector(frame.com, this.points, 12 * slot + 3, 3);
+    loadVector(frame.pen, this.points, 12 * slot + 6, 3);
+    loadVector(frame.push, this.points, 12 * slot + 9, 3);
     if (parts & PARTS.POSES) this.loadPoses(slot, frame.links);
     if (parts & PARTS.JOINTS) this.loadJoints(slot, frame);
     return frame;
@@ -217,4 +222,9 @@ function storeVector(column, at, values, count) {
 
 function loadVector(values, column, at, count) {
   for (let i = 0; i < count; ++i) values[i] = column[at + i];
+}
+
+// Whether the push stored at `at` (3 numbers, N) acts; NaN (a frame without one) does not.
+function pushing(points, at) {
+  return Math.abs(points[at]) > 0 || Math.abs(points[at + 1]) > 0 || Math.abs(points[at + 2]) > 0;
 }

@@ -314,7 +314,7 @@ class Controls {
 }
 
 // The timeline under the 3D view over the live history of frames, and its marks of what the
-// stream and this page's pushes tell.
+// stream tells.
 function buildTimeline(model, view, controls) {
   const history = new FrameHistory(model, HISTORY_FRAMES);
   const ids = ['play', 'back', 'forward', 'speed', 'live', 'status', 'from', 'to', 'png', 'video', 'csv', 'track'];
@@ -324,9 +324,6 @@ function buildTimeline(model, view, controls) {
   timeline.onSource((source) => {
     if (source !== 'replay') controls.recordings.live();
   });
-  controls.sim.onPushed = ({ applied }) => {
-    if (history.length > 0) history.mark(history.timeAt(history.length - 1), 'push', `push [${applied.force.join(', ')}] N, ${applied.duration} s`);
-  };
   return timeline;
 }
 

@@ -8,9 +8,9 @@ import { readMcap } from './mcap.js';
 const decoder = new TextDecoder();
 const WANTED = new Set(['/bopbop/state', '/bopbop/gait', '/bopbop/events']);
 
-// The events the timeline marks from the recording; steps, resets and falls it marks itself
-// from the frames (history.js).
-const MARKED = { gait: 'gait', push: 'push' };
+// The events the timeline marks from the recording; steps, resets, pushes and falls it marks
+// itself from the frames (history.js).
+const MARKED = { gait: 'gait' };
 
 // {states: [state message], gaits: [gait message], events: [foxglove.Log message]}, each in
 // file order, each event with `frame`, the index of the state it came with. Throws an Error
@@ -44,7 +44,7 @@ function parse(bytes, topic, index) {
 }
 
 // The recording as the timeline replays it: its frames in a history of their own, with its gait
-// changes and pushes marked on the frames they came with.
+// changes marked on the frames they came with.
 export function historyOf(model, { states, events }) {
   const history = new FrameHistory(model, states.length);
   const marked = events.filter((event) => MARKED[event.event] && event.frame >= 0);

@@ -15,7 +15,6 @@ export class SimControls {
       for (const input of [this.speedRange, this.speedNumber]) Object.assign(input, { min: speed.minimum, max: speed.maximum });
     }
     section.querySelector('#speed-hint').textContent = `accepted: ${this.speedRange.min} to ${this.speedRange.max}× real time`;
-    this.onPushed = () => {};  // (POST /api/sim/push's answer) once a push of this page acts
     this.paused = null;  // unknown until the first frame
     this.speed = NaN;
 
@@ -60,9 +59,7 @@ export class SimControls {
       const value = this.section.querySelector(id).value;
       return value === '' ? null : Number(value);
     };
-    return this.send(async () => {
-      this.onPushed(await api.post('/api/sim/push', { force: [number('#push-x'), number('#push-y'), 0], duration: number('#push-duration') }));
-    });
+    return this.send(() => api.post('/api/sim/push', { force: [number('#push-x'), number('#push-y'), 0], duration: number('#push-duration') }));
   }
 
   // frame: a `state` message. The controls show the server's state, except the field being edited.

@@ -195,6 +195,7 @@ json state_schema(const Model& model) {
                  {"zmp", triple("m, the ZMP recomputed from the motion")},
                  {"com", triple("m, the centre of mass")},
                  {"pen", triple("m, the pen at the top of the trunk")},
+                 {"push", triple("N, world: the push acting on the trunk, 0 0 0 when none")},
                  {"power", number("W, required: sum |P_i qd_i|")},
                  {"joint_power", by_name(joints, "bopbop.JointPower", "W, P_i qd_i (signed)")}});
 }

@@ -35,6 +35,7 @@ std::string FrameWriter::state(const Frame& f) const {
   json.raw("},\"zmp\":").array(f.zmp);
   json.raw(",\"com\":").array(f.com);
   json.raw(",\"pen\":").array(f.pen);
+  json.raw(",\"push\":").array(f.push);
   json.raw(",\"power\":").number(f.power);
   json.raw(",\"joint_power\":").by_name(joint_keys_, f.joint_power);
   json.raw("}");

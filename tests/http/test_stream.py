@@ -45,7 +45,7 @@ class Stream(ServerTestCase):
         self.assertGreater(rate, 40)
         self.assertLess(rate, 72)
         frame = frames[-1][1]
-        for key in ("time", "step", "support_foot", "q", "qd", "torque", "links", "zmp", "com", "pen", "power",
+        for key in ("time", "step", "support_foot", "q", "qd", "torque", "links", "zmp", "com", "pen", "push", "power",
                     "joint_power", "walk", "tipping"):
             self.assertIn(key, frame)
         self.assertEqual(frame["walk"], "walking")

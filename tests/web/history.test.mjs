@@ -8,7 +8,7 @@ import { FrameHistory, PARTS } from '../../web/history.js';
 const model = { links: [{ name: 'pelvis' }, { name: 'trunk' }], joints: [{ name: 'right_knee_pitch' }, { name: 'left_knee_pitch' }] };
 
 // A state frame (api.md) whose numbers all follow from `i`.
-function frame(i, { time = i / 60, step = Math.floor(i / 30), walk = 'walking', paused = false } = {}) {
+function frame(i, { time = i / 60, step = Math.floor(i / 30), walk = 'walking', paused = false, push = [0, 0, 0] } = {}) {
   const joints = (k) => ({ right_knee_pitch: i + k, left_knee_pitch: -i - k });
   return {
     type: 'state', index: i, time, step, support_foot: step % 2 ? 'left' : 'right', paused, speed: 1, walk, tipping: walk !== 'walking',
@@ -17,7 +17,7 @@ function frame(i, { time = i / 60, step = Math.floor(i / 30), walk = 'walking', 
       pelvis: { position: [i, 0.05, 0.5], orientation: [1, 0, i * 1e-3, 0] },
       trunk: { position: [i, 0.05, 0.7], orientation: [0.5, 0.5, 0.5, 0.5] },
     },
-    zmp: [i, 1, 0], com: [i, 2, 0.6], pen: [i, 3, 0.9], power: 2 * i,
+    zmp: [i, 1, 0], com: [i, 2, 0.6], pen: [i, 3, 0.9], push, power: 2 * i,
   };
 }
 
@@ -55,15 +55,18 @@ describe('FrameHistory', () => {
     assert.equal(history.length, 3);
   });
 
-  test('steps, resets and falls are marked by push, other marks at the newest frame', () => {
+  test('steps, pushes, resets and falls are marked by push(frame), other marks at the newest frame', () => {
     const history = new FrameHistory(model, 1000);
-    for (let i = 0; i < 40; ++i) history.push(frame(i));
-    history.mark(history.timeAt(39), 'push', 'push [0, 10, 0] N, 0.1 s');
+    for (let i = 0; i < 36; ++i) history.push(frame(i));
+    for (let i = 36; i < 39; ++i) history.push(frame(i, { push: [0, 10, 0] }));  // one push, over three frames
+    history.push(frame(39));
+    history.mark(history.timeAt(39), 'gait', 'gait 0.6 s, 0.204 m');
     history.push(frame(40, { walk: 'falling' }));
     history.push(frame(0));
     const marks = [];
-    history.forEachMark(({ kind }, index) => marks.push([kind, index]));
-    assert.deepEqual(marks, [['step', 30], ['push', 39], ['fall', 40], ['reset', 41]]);
+    history.forEachMark(({ kind, label }, index) => marks.push([kind, index, label]));
+    assert.deepEqual(marks.map(([kind, index]) => [kind, index]), [['step', 30], ['push', 36], ['gait', 39], ['fall', 40], ['reset', 41]]);
+    assert.equal(marks[1][2], 'push [0, 10, 0] N');
     assert.equal(history.walkStart(41), 41);
     assert.equal(history.walkStart(40), 0);
     assert.equal(history.indexBefore(40, 0.5), 30);
