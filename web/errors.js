@@ -30,6 +30,18 @@ export function clearErrors(section) {
   for (const input of section.querySelectorAll('[aria-invalid="true"]')) input.removeAttribute('aria-invalid');
 }
 
+// Runs a card's action: its error lines and its status line cleared first, and what the action
+// throws shown in the card (next to the field it names, else in the general line).
+export async function runInCard(section, status, action) {
+  clearErrors(section);
+  status.textContent = '';
+  try {
+    await action();
+  } catch (error) {
+    showError(section, error);
+  }
+}
+
 // Messages that said the server could not be reached stop being true once it is reached again.
 export function clearUnreachable(root) {
   for (const slot of root.querySelectorAll('.error[data-code="unreachable"]')) {

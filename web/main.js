@@ -162,14 +162,20 @@ class LiveView {
       this.viewer.start();  // nothing to draw before the first frame: no empty first render
     }
     this.marks.apply(frame);
+    this.plots.push(frame);
+    this.showAt(frame);
+    this.framesSinceDraw += 1;
+  }
+
+  // What follows the frame drawn, live or of the past: the ghost at its support foot, the
+  // cameras and the ground at its pelvis, the HUD; then a render.
+  showAt(frame) {
     this.ghost.follow(frame);
     const pelvis = frame.links[this.pelvis].position;
     this.cameras.track(pelvis[0], pelvis[1]);
     this.viewer.centreGround(pelvis[0], pelvis[1]);
-    this.plots.push(frame);
     this.hud.show(frame);
     this.viewer.requestRender();
-    this.framesSinceDraw += 1;
   }
 
   // The frames `from` to `to` (indices) of `history` into the ground marks, the robot and the
@@ -183,12 +189,7 @@ class LiveView {
       if (placed) this.robot.apply(frame);
       this.marks.apply(frame);
     }
-    this.ghost.follow(frame);
-    const pelvis = frame.links[this.pelvis].position;
-    this.cameras.track(pelvis[0], pelvis[1]);
-    this.viewer.centreGround(pelvis[0], pelvis[1]);
-    this.hud.show(frame);
-    this.viewer.requestRender();
+    this.showAt(frame);
   }
 
   // rows, period: the ZMP schedule to draw on the sole, kept to be drawn again after a replay.

@@ -3,7 +3,7 @@
 // server's disk, shared by every page: the list follows the stream's `presets` messages.
 import * as api from './api.js';
 import { confirmAction } from './confirm.js';
-import { clearErrors, showError } from './errors.js';
+import { runInCard } from './errors.js';
 
 export class Presets {
   constructor(section, gaitControls) {
@@ -18,14 +18,8 @@ export class Presets {
     section.querySelector('#preset-delete').addEventListener('click', () => this.run(() => this.remove()));
   }
 
-  async run(action) {
-    clearErrors(this.section);
-    this.status.textContent = '';
-    try {
-      await action();
-    } catch (error) {
-      showError(this.section, error);
-    }
+  run(action) {
+    return runInCard(this.section, this.status, action);
   }
 
   async refresh(selected = this.select.value) {

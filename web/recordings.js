@@ -4,7 +4,7 @@
 // the gaits the recording walked shown here, read-only, until the timeline is back to live.
 import * as api from './api.js';
 import { confirmAction } from './confirm.js';
-import { clearErrors, showError } from './errors.js';
+import { runInCard, showError } from './errors.js';
 import { readRecording, seconds } from './recording.js';
 
 const MIB = 1024 * 1024;
@@ -44,14 +44,8 @@ export class Recordings {
     this.acceptDrops(dropZone);
   }
 
-  async run(action) {
-    clearErrors(this.section);
-    this.status.textContent = '';
-    try {
-      await action();
-    } catch (error) {
-      showError(this.section, error);
-    }
+  run(action) {
+    return runInCard(this.section, this.status, action);
   }
 
   // The name typed, or a timestamp (shown in the field, so that the person sees what it was called).

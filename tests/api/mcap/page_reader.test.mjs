@@ -55,16 +55,8 @@ test("on BopBop's file: the channels, schemas and every message as @mcap/core re
 
 test('on a file @mcap/core wrote, in chunks and without', async () => {
   for (const useChunks of [true, false]) {
-    const out = new TempBuffer();
-    const writer = new McapWriter({ writable: out, useChunks, chunkSize: 64 });
-    await writer.start({ profile: '', library: 'test' });
-    const schemaId = await writer.registerSchema({ name: 'x', encoding: 'jsonschema', data: encoder.encode('{}') });
-    const channelId = await writer.registerChannel({ schemaId, topic: '/x', messageEncoding: 'json', metadata: new Map() });
-    for (let i = 0; i < 20; ++i) {
-      await writer.addMessage({ channelId, sequence: i, logTime: BigInt(i * 1e6), publishTime: 0n, data: encoder.encode(`{"i":${i}}`) });
-    }
-    await writer.end();
-    const read = readMcap(out.get().slice().buffer);
+    const { file, channelId } = await writeWithMcapCore({ useChunks, chunkSize: 64 }, 20);
+    const read = readMcap(file.buffer);
     assert.equal(read.channels.get(channelId).topic, '/x');
     assert.deepEqual(read.messages.map((m) => JSON.parse(new TextDecoder().decode(m.data)).i), [...Array(20).keys()]);
     assert.deepEqual(read.messages.map((m) => m.logTime), [...Array(20).keys()].map((i) => i * 1e6));
@@ -83,18 +75,22 @@ test('a damaged record, a file that is not MCAP and a compressed chunk are refus
   new DataView(damaged.buffer).setBigUint64(9, 1n << 40n, true);
   assert.throws(() => readMcap(damaged.buffer), /the record at byte 8 runs past the end of the file/);
   assert.throws(() => readMcap(encoder.encode('{"type": "state"}\n'.repeat(10)).buffer), /not an MCAP file/);
-  const compressed = await writeCompressed();
+  // A chunk that names a compression (its bytes left as they are).
+  const { file: compressed } = await writeWithMcapCore({ compressChunk: (data) => ({ compression: 'fake', compressedData: data }) }, 1);
   assert.throws(() => readMcap(compressed.buffer), /compressed \(fake\)/);
 });
 
-// A file by @mcap/core whose one chunk names a compression (its bytes left as they are).
-async function writeCompressed() {
+// {file, channelId}: a file by @mcap/core (`options` its writer's) of `count` messages
+// {"i": i} at i ms on one channel /x.
+async function writeWithMcapCore(options, count) {
   const out = new TempBuffer();
-  const writer = new McapWriter({ writable: out, compressChunk: (data) => ({ compression: 'fake', compressedData: data }) });
+  const writer = new McapWriter({ writable: out, ...options });
   await writer.start({ profile: '', library: 'test' });
   const schemaId = await writer.registerSchema({ name: 'x', encoding: 'jsonschema', data: encoder.encode('{}') });
   const channelId = await writer.registerChannel({ schemaId, topic: '/x', messageEncoding: 'json', metadata: new Map() });
-  await writer.addMessage({ channelId, sequence: 0, logTime: 0n, publishTime: 0n, data: encoder.encode('{}') });
+  for (let i = 0; i < count; ++i) {
+    await writer.addMessage({ channelId, sequence: i, logTime: BigInt(i * 1e6), publishTime: 0n, data: encoder.encode(`{"i":${i}}`) });
+  }
   await writer.end();
-  return out.get().slice();
+  return { file: out.get().slice(), channelId };
 }
