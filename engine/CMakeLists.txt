@@ -2,8 +2,10 @@
 add_library(bopbop_engine STATIC
   errors.cpp
   model.cpp
+  model_mismatch.cpp
   leg_motion.cpp
   urdf.cpp
+  body.cpp
   kinematics.cpp
   dynamics.cpp
   newton_euler.cpp

@@ -99,8 +99,9 @@ class Mailbox {
 };
 
 struct Director::Impl {
-  Impl(const Robot& r, std::shared_ptr<const Solution> gait, DirectorRates rates_in, Control control)
-      : robot(r), rates(rates_in), modules(r.model, ground, std::move(gait), rates_in, control) {
+  Impl(const Robot& r, std::shared_ptr<const Solution> gait, DirectorRates rates_in, Control control,
+       const Model* simulated)
+      : robot(r), rates(rates_in), modules(r.model, ground, std::move(gait), rates_in, control, simulated) {
     frame.links.resize(robot.model.links.size());
     poses.resize(robot.model.links.size());
     publish();
@@ -254,8 +255,9 @@ void Director::Impl::publish() {
   s.plan_steps = motion().plan_steps();
 }
 
-Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control)
-    : impl_(std::make_unique<Impl>(robot, std::move(gait), rates, control)) {}
+Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control,
+                   const Model* simulated)
+    : impl_(std::make_unique<Impl>(robot, std::move(gait), rates, control, simulated)) {}
 
 Director::~Director() = default;
 

@@ -123,8 +123,11 @@ class Director {
   /// @throws ParameterError naming "display", "motion" or "world" when that rate is outside 1 to
   ///   1000 Hz, 200 to 20000 Hz or 1 to 10000 Hz, or "gait" for a gait it cannot walk (Nominal).
   /// `control` is where the Motion Coordinator's torques come from (the balance controller by default).
+  /// `simulated`, when given, is the robot the online stage simulates instead of robot.model, which
+  /// the gait was solved on and the feedback computes with (model uncertainty: mismatched() of
+  /// robot.model); it must outlive the Director.
   Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates = {},
-           Control control = Control::balance);
+           Control control = Control::balance, const Model* simulated = nullptr);
   ~Director();
 
   /// From any thread. Each tick takes every urgent command, then the oldest normal one (paper

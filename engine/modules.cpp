@@ -20,8 +20,10 @@ OnlineSettings motion_settings(const DirectorRates& rates, Control control) {
 }  // namespace
 
 Modules::Modules(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
-                 const DirectorRates& rates, Control control)
-    : world_(world), rates_(rates), motion_(model, world, std::move(gait), motion_settings(rates, control)) {}
+                 const DirectorRates& rates, Control control, const Model* simulated)
+    : world_(world),
+      rates_(rates),
+      motion_(model, world, std::move(gait), motion_settings(rates, control), simulated) {}
 
 long Modules::run_motion(double drawer_watch) {
   long cycles = 0;

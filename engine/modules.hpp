@@ -20,9 +20,10 @@ struct DirectorRates {
 
 class Modules {
  public:
-  /// Walks `gait` on `world` (both must outlive the copies). @throws what MotionCoordinator throws.
+  /// Walks `gait` on `world` (both must outlive the copies), simulating `simulated` if given
+  /// (MotionCoordinator's). @throws what MotionCoordinator throws.
   Modules(const Model& model, const World& world, std::shared_ptr<const Solution> gait, const DirectorRates& rates,
-          Control control);
+          Control control, const Model* simulated = nullptr);
 
   /// Motion cycles until the Motion Coordinator's watch is at or past `drawer_watch`, the
   /// simulated time the Drawer shows in display periods (s × display rate). Watches compare as

@@ -48,8 +48,12 @@ const char* walk_state_name(WalkState state) {
 }
 
 MotionCoordinator::MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
-                                     OnlineSettings settings)
-    : model_(model), world_(world), settings_(settings), omega_(2.0 * M_PI * settings.gains.frequency) {
+                                     OnlineSettings settings, const Model* simulated)
+    : model_(simulated ? *simulated : model),
+      controller_model_(simulated ? &model : nullptr),
+      world_(world),
+      settings_(settings),
+      omega_(2.0 * M_PI * settings.gains.frequency) {
   check_range("motion_rate", settings.rate, OnlineSettings::kRate, "Hz");
   const std::size_t n_links = model.links.size();
   for (Side side : {Side::right, Side::left}) {
@@ -224,8 +228,9 @@ void MotionCoordinator::substep(double t, double dt, bool pushed) {
 }
 
 // q̈ for the reference `ref` (the nominal at the stage's time): the controller's torques on its
-// model (which knows no push), then the plant, H_aa q̈ = P - h + J^T w_push with the foot held;
-// the floor's wrench (less the push's: the floor supplies the rest) and the controller's ZMP when asked.
+// model (which knows no push, nor how the simulated robot differs from the model), then the
+// plant, H_aa q̈ = P - h + J^T w_push with the foot held; the floor's wrench (less the push's:
+// the floor supplies the rest) and the controller's ZMP when asked.
 bool MotionCoordinator::evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd,
                                  ForwardDynamicsData& d, VecA& qdd, VecA& torque, Vec6* floor,
                                  Vec2* commanded_zmp) const {
@@ -233,7 +238,13 @@ bool MotionCoordinator::evaluate(const NominalPoint& ref, bool pushed, const Vec
   VecN qt, qdt, qdd_tree;
   tree_vectors(tr, q, qd, floor_, qt, qdt);
   if (!held_foot_dynamics(tr, qt, qdt, ExternalForce{}, d)) return false;
-  if (!control_torques(ref, q, qd, d, torque, commanded_zmp)) return false;
+  if (controller_model_) {  // the controller's H and h are its model's, not the simulated robot's
+    ForwardDynamicsData believed;
+    if (!held_foot_dynamics(controller_tree(), qt, qdt, ExternalForce{}, believed)) return false;
+    if (!control_torques(ref, q, qd, believed, torque, commanded_zmp)) return false;
+  } else if (!control_torques(ref, q, qd, d, torque, commanded_zmp)) {
+    return false;
+  }
   const ExternalForce push = pushed ? ExternalForce{tr.dof_of[waist_roll], push_force_} : ExternalForce{};  // the trunk
   if (!held_foot_accelerations(tr, torque + generalised_force(tr, d, push), d, qdd_tree)) return false;
   qdd = actuated(tr, qdd_tree);
@@ -254,7 +265,8 @@ bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, 
     }
     case Control::balance: {
       BalanceCommand command;
-      if (!balance_command(tree(), d, model_.sole, ref, q, qd, sensing_, settings_.balance, command)) return false;
+      if (!balance_command(controller_tree(), d, model_.sole, ref, q, qd, sensing_, settings_.balance, command))
+        return false;
       torque = command.torque;
       if (commanded_zmp) *commanded_zmp = command.zmp;
       break;

@@ -77,9 +77,12 @@ class MotionCoordinator {
   /// origin.
   /// @throws ParameterError naming "motion_rate" when settings.rate is outside kRate (200 to
   ///   20000 Hz), or "gait" for a gait Nominal refuses.
+  /// `model` is the one `gait` was solved on and the feedback computes with; `simulated`, when
+  /// given, is the robot whose dynamics are integrated instead (model uncertainty: the same links
+  /// and joints, other masses, inertias or mass centres, model_mismatch.hpp). Both must outlive it.
   /// @throws std::logic_error when a Model link is carried by no tree body (a broken Model).
   MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
-                    OnlineSettings settings = {});
+                    OnlineSettings settings = {}, const Model* simulated = nullptr);
 
   /// One motion cycle: 1 / rate of simulated time (sub-stepped at ZMP breakpoints, the step
   /// boundary and the end of a push), then the sample: torques, ZMP, and the checks that end the
@@ -177,7 +180,10 @@ class MotionCoordinator {
     double duration = 0.0;
   };
 
-  const SupportTree& tree() const { return model_.support_tree(support_); }
+  const SupportTree& tree() const { return model_.support_tree(support_); }  // the simulated robot's
+  const SupportTree& controller_tree() const {                               // the model's the controller computes with
+    return (controller_model_ ? *controller_model_ : model_).support_tree(support_);
+  }
   void start(std::shared_ptr<const Nominal> gait);
   void substep(double t0, double dt, bool pushed);
   bool evaluate(const NominalPoint& ref, bool pushed, const VecA& q, const VecA& qd, ForwardDynamicsData& d, VecA& qdd,
@@ -195,7 +201,8 @@ class MotionCoordinator {
   Pose world_pose(const TreeKinematics& kin, Side support, int link) const;
   void record(const TreeKinematics& kin, std::vector<Pose>& out) const;
 
-  const Model& model_;
+  const Model& model_;             // the robot simulated: its dynamics, mass centre, poses and falls
+  const Model* controller_model_;  // the model the controller computes with, when it is not model_ (else null)
   const World& world_;
   OnlineSettings settings_;
   double omega_;                                 // rad/s, 2 pi gains.frequency

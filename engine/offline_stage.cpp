@@ -106,8 +106,18 @@ void trunk_inclination(const std::vector<Vec3>& axes, Summary& s) {
 
 }  // namespace
 
-Robot load_robot(const std::string& models_dir) {
-  return Robot{load_model(models_dir + "/" + kBodyFile), load_human_gait(models_dir + "/" + kHumanGaitFile)};
+Robot load_robot(const std::string& models_dir) { return robot_from_urdf(models_dir, models_dir + "/" + kBodyFile); }
+
+Robot make_robot(const std::string& models_dir, const BodyParameters& body) {
+  std::string urdf = body_urdf(body, load_anthropometry(models_dir + "/" + kAnthropometryFile));
+  Model model = model_from_urdf(urdf, "the generated body (engine/body.cpp)");
+  return Robot{std::move(model), load_human_gait(models_dir + "/" + kHumanGaitFile), std::move(urdf)};
+}
+
+Robot robot_from_urdf(const std::string& models_dir, const std::string& urdf_path) {
+  std::string urdf = read_model_file(urdf_path);
+  Model model = model_from_urdf(urdf, urdf_path);
+  return Robot{std::move(model), load_human_gait(models_dir + "/" + kHumanGaitFile), std::move(urdf)};
 }
 
 void summarize(const Samples& samples, const GaitParameters& gait, Summary& s) {

@@ -1,5 +1,6 @@
 #pragma once
 // The whole off-line stage: from gait parameters to a solved periodic gait (physics.md).
+#include "body.hpp"
 #include "leg_motion.hpp"
 #include "periodic_gait.hpp"
 #include "solution.hpp"
@@ -10,6 +11,7 @@ namespace bopbop {
 struct Robot {
   Model model;
   HumanGait human;
+  std::string urdf;  // the body's URDF text (recordings and Foxglove's /robot_description carry it)
 };
 /// The body's file in a models folder.
 constexpr const char* kBodyFile = "bopbop.urdf";
@@ -19,6 +21,13 @@ constexpr const char* kHumanGaitFile = "human_gait/derived_right_leg_cycle_101pt
 /// From models_dir/kBodyFile and models_dir/kHumanGaitFile.
 /// @throws ModelError for either file, as load_model() and load_human_gait() say.
 Robot load_robot(const std::string& models_dir);
+/// The body `body` (body_urdf() of models_dir/kAnthropometryFile) with models_dir/kHumanGaitFile.
+/// @throws ParameterError naming the body's field as body_urdf(); ModelError for either file.
+Robot make_robot(const std::string& models_dir, const BodyParameters& body);
+/// A user's own URDF (load_model()'s checks: BopBop's eight joints, a pen link...) with
+/// models_dir/kHumanGaitFile.
+/// @throws ModelError naming the file and the link or joint at fault, as load_model().
+Robot robot_from_urdf(const std::string& models_dir, const std::string& urdf_path);
 
 /// How solve_gait() samples its result and where it starts.
 struct SolveOptions {

@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
+#include <iterator>
 #include <ostream>
 
 namespace bopbop {
@@ -75,6 +77,100 @@ json gait_to_json(const GaitParameters& gait) {
   json schedule = json::array();
   for (const ZmpSegment& s : gait.zmp_schedule) schedule.push_back({{"until", s.until}, {"x", s.x}, {"y", s.y}});
   return {{"step_period", gait.step_period}, {"step_length", gait.step_length}, {"zmp_schedule", schedule}};
+}
+
+BodyParameters body_from_json(const json& j, const BodyParameters& base) {
+  if (!j.is_object()) throw ParameterError("", "the body must be a JSON object");
+  BodyParameters body = base;
+  const std::pair<const char*, std::optional<double> BodyParameters::*> optional[] = {
+      {"hip_width", &BodyParameters::hip_width},
+      {"foot_length", &BodyParameters::foot_length},
+      {"foot_width", &BodyParameters::foot_width},
+      {"trunk_mass_share", &BodyParameters::trunk_mass_share}};
+  for (const auto& [key, value] : j.items()) {
+    if (key == "height") {
+      body.height = number_field(value, key);
+      continue;
+    }
+    if (key == "mass") {
+      body.mass = number_field(value, key);
+      continue;
+    }
+    const auto* field =
+        std::find_if(std::begin(optional), std::end(optional), [&key = key](const auto& f) { return key == f.first; });
+    if (field == std::end(optional))
+      throw ParameterError(key, "unknown field " + key +
+                                    " (accepted: height, mass, hip_width, foot_length, foot_width, trunk_mass_share)");
+    body.*(field->second) = value.is_null() ? std::nullopt : std::optional<double>(number_field(value, key));
+  }
+  return body;
+}
+
+json body_to_json(const BodyParameters& body) {
+  json j = {{"height", body.height}, {"mass", body.mass}};
+  if (body.hip_width) j["hip_width"] = *body.hip_width;
+  if (body.foot_length) j["foot_length"] = *body.foot_length;
+  if (body.foot_width) j["foot_width"] = *body.foot_width;
+  if (body.trunk_mass_share) j["trunk_mass_share"] = *body.trunk_mass_share;
+  return j;
+}
+
+namespace {
+
+Vec3 vector_field(const json& j, const std::string& field) {
+  if (!j.is_array() || j.size() != 3) throw ParameterError(field, field + " must be an array of 3 numbers [x, y, z]");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i)
+    v[i] = number_field(j[static_cast<std::size_t>(i)], field + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+LinkMismatch link_mismatch_from_json(const json& j, const std::string& name) {
+  if (!j.is_object())
+    throw ParameterError(name, name + " must be an object {link, mass_scale, inertia_scale, com_shift}");
+  LinkMismatch m;
+  bool has_link = false, has_inertia = false;
+  for (const auto& [key, value] : j.items()) {
+    const std::string field = name + "." + key;
+    if (key == "link") {
+      if (!value.is_string()) throw ParameterError(field, field + " must be a link's name");
+      m.link = value.get<std::string>();
+      has_link = true;
+    } else if (key == "mass_scale") {
+      m.mass_scale = number_field(value, field);
+    } else if (key == "inertia_scale") {
+      m.inertia_scale = number_field(value, field);
+      has_inertia = true;
+    } else if (key == "com_shift") {
+      m.com_shift = vector_field(value, field);
+    } else {
+      throw ParameterError(field, "unknown field " + field + " (accepted: link, mass_scale, inertia_scale, com_shift)");
+    }
+  }
+  if (!has_link) throw ParameterError(name + ".link", name + ".link is required");
+  if (!has_inertia) m.inertia_scale = m.mass_scale;
+  return m;
+}
+
+}  // namespace
+
+ModelMismatch mismatch_from_json(const json& j) {
+  if (!j.is_array())
+    throw ParameterError("mismatch", "mismatch must be an array of {link, mass_scale, inertia_scale, com_shift}");
+  ModelMismatch mismatch;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    mismatch.push_back(link_mismatch_from_json(j[i], "mismatch[" + std::to_string(i) + "]"));
+  return mismatch;
+}
+
+json mismatch_to_json(const ModelMismatch& mismatch) {
+  json out = json::array();
+  for (const LinkMismatch& m : mismatch)
+    out.push_back({{"link", m.link},
+                   {"mass_scale", m.mass_scale},
+                   {"inertia_scale", m.inertia_scale},
+                   {"com_shift", {m.com_shift.x(), m.com_shift.y(), m.com_shift.z()}}});
+  return out;
 }
 
 const std::vector<const char*> kSummaryFields = {"iterations",

@@ -1,6 +1,8 @@
 #pragma once
 // JSON and CSV forms of gait parameters and solved gaits (api.md). nlohmann-json stays in
 // solution_io.cpp: this header only declares.
+#include "body.hpp"
+#include "model_mismatch.hpp"
 #include "solution.hpp"
 
 #include <nlohmann/json_fwd.hpp>
@@ -18,6 +20,22 @@ namespace bopbop {
 GaitParameters gait_from_json(const nlohmann::json& j, const GaitParameters& base = {});
 /// {step_period (s), step_length (m), zmp_schedule: [{until, x, y (m)}]}. Throws nothing of its own.
 nlohmann::json gait_to_json(const GaitParameters& gait);
+/// A body (api.md "Body") from {height (m), mass (kg), hip_width, foot_length, foot_width (m),
+/// trunk_mass_share}: the fields given replace `base`'s, null clears an optional one (back to
+/// Winter's proportion). Not validated: body_urdf() does it, with the ranges.
+/// @throws ParameterError naming the field ("" when `j` is not an object): an unknown field, or
+///   a value that is not a number (or null, for the optional ones).
+BodyParameters body_from_json(const nlohmann::json& j, const BodyParameters& base = {});
+/// {height, mass} and the optional fields that are set. Throws nothing of its own.
+nlohmann::json body_to_json(const BodyParameters& body);
+/// A model mismatch (api.md "Model uncertainty") from [{link, mass_scale, inertia_scale,
+/// com_shift: [x, y, z] (m)}]: mass_scale 1 and com_shift 0 when absent, inertia_scale
+/// mass_scale's (the same shape, denser). Not validated: mismatched() does it, with the ranges.
+/// @throws ParameterError naming "mismatch" (not an array), "mismatch[i]" (not an object) or its
+///   field: unknown, missing link, a value of the wrong type, com_shift not three numbers.
+ModelMismatch mismatch_from_json(const nlohmann::json& j);
+/// [{link, mass_scale, inertia_scale, com_shift}]. Throws nothing of its own.
+nlohmann::json mismatch_to_json(const ModelMismatch& mismatch);
 /// "converged" and every kSummaryFields entry, in the units of Summary.
 nlohmann::json summary_to_json(const Summary& summary);
 /// The solved gait of api.md: gait, summary, support foot, frame, the joint names of `model`

@@ -44,9 +44,11 @@ std::string number(double value) {
   return text.str();
 }
 
+}  // namespace
+
 // ---- stage 1: the file's text -------------------------------------------------------------------
 
-std::string read_text(const std::string& path) {
+std::string read_model_file(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) throw ModelError(path + ": no such file");
   if (!std::filesystem::is_regular_file(path, error)) throw ModelError(path + ": not a regular file");
@@ -57,6 +59,8 @@ std::string read_text(const std::string& path) {
   if (file.bad()) throw ModelError(path + ": cannot read the file: " + std::strerror(errno));
   return text.str();
 }
+
+namespace {
 
 // ---- stage 2: well-formed XML, the joints it names ----------------------------------------------
 
@@ -516,6 +520,8 @@ void add_floor_joints(const Model& model, Side support, SupportTree& tree, std::
   carrier[pitch.link] = {floor_pitch, pitch.link_in_body};
 }
 
+}  // namespace
+
 SupportTree support_tree(const Model& model, Side support) {
   SupportTree tree;
   tree.support = support;
@@ -530,9 +536,7 @@ SupportTree support_tree(const Model& model, Side support) {
   return tree;
 }
 
-}  // namespace
-
-Model load_model(const std::string& urdf_path) { return model_from_urdf(read_text(urdf_path), urdf_path); }
+Model load_model(const std::string& urdf_path) { return model_from_urdf(read_model_file(urdf_path), urdf_path); }
 
 Model model_from_urdf(const std::string& text, const std::string& source) {
   const std::set<std::string> xml_joints = joint_names_in_xml(source, text);

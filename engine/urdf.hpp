@@ -20,7 +20,14 @@ namespace bopbop {
 /// @throws std::logic_error if the support-rooted trees cannot be walked after those checks passed
 ///   (an internal invariant).
 Model load_model(const std::string& urdf_path);
-/// The same from the URDF's text; `source` (a path, say) starts every ModelError message.
+/// The support-rooted tree of `model` for support foot `support` (Model::tree), from its links
+/// and joints: what the loader builds, and what a changed copy of the model rebuilds.
+/// @throws std::logic_error if the joints cannot be walked from that foot.
+SupportTree support_tree(const Model& model, Side support);
+/// The whole text of a model file (a URDF, say).
+/// @throws ModelError, starting with the path, when it is missing, not a regular file or unreadable.
+std::string read_model_file(const std::string& path);
+/// The same as load_model() from the URDF's text; `source` (a path, say) starts every ModelError message.
 /// @throws ModelError, std::logic_error as load_model() (reading aside).
 Model model_from_urdf(const std::string& text, const std::string& source);
 

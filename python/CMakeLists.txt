@@ -21,7 +21,8 @@ file(GLOB package_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/bopbop CONFIGURE_
 foreach(file ${package_sources})
   configure_file(bopbop/${file} ${BOPBOP_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
-foreach(file bopbop.urdf human_gait/derived_right_leg_cycle_101pts.csv human_gait/SOURCE.txt)
+foreach(file bopbop.urdf anthropometry/anthropometry.csv anthropometry/anthropometry_SOURCE.txt
+             human_gait/derived_right_leg_cycle_101pts.csv human_gait/SOURCE.txt)
   configure_file(${PROJECT_SOURCE_DIR}/models/${file} ${BOPBOP_PACKAGE_DIR}/models/${file} COPYONLY)
 endforeach()
 

@@ -47,7 +47,7 @@ target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}
 # The command line: `bopbop` and its subcommands.
 add_library(bopbop_cli STATIC
   cli/arguments.cpp cli/subcommands.cpp cli/solve_command.cpp cli/sweep_command.cpp cli/optimize_command.cpp
-  cli/walk_command.cpp cli/figures_command.cpp cli/serve_command.cpp)
+  cli/walk_command.cpp cli/figures_command.cpp cli/serve_command.cpp cli/body_command.cpp)
 target_include_directories(bopbop_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_cli PUBLIC bopbop_api PRIVATE bopbop_warnings)
 # The source tree's folders, the flags' defaults, only where the flags are declared: the other

@@ -212,8 +212,11 @@ export class Timeline {
       this.drawSerial(this.position);
     }
     this.spanVideo = span !== null;
-    await this.recorder.start();
+    // The recorder takes frames from start() on; its start event may come a while later on a
+    // busy machine, and a span played only then would begin with that wait as a still frame.
+    const started = this.recorder.start();
     if (this.spanVideo) this.playing = true;
+    await started;
   }
 
   async stopVideo() {

@@ -19,7 +19,8 @@ namespace py = pybind11;
 /// A robot as Python holds it: the body and the human gait data, shared by every result made on it.
 struct PyModel {
   std::shared_ptr<const Robot> robot;
-  std::string path;  // the models folder or the URDF it was loaded from
+  std::string path;  // the models folder or the URDF it was loaded from ("" for a body)
+  std::string body;  // the body parameters it was made from, as JSON text ("" for a file)
 };
 
 /// A solved gait as Python holds it (bopbop.Result), shared with the numpy arrays that view its samples.

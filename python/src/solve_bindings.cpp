@@ -22,10 +22,14 @@ std::string package_models() {
 // A models folder (as the command line's --models), or a URDF file with the package's human gait data.
 PyModel load(const std::string& path) {
   const bool urdf = path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0;
-  if (!urdf) return {std::make_shared<const Robot>(load_robot(path)), path};
-  return {
-      std::make_shared<const Robot>(Robot{load_model(path), load_human_gait(package_models() + "/" + kHumanGaitFile)}),
-      path};
+  if (!urdf) return {std::make_shared<const Robot>(load_robot(path)), path, ""};
+  return {std::make_shared<const Robot>(robot_from_urdf(package_models(), path)), path, ""};
+}
+
+// A body of Winter's proportions from its parameters (api.md "Body").
+PyModel made(const nlohmann::json& parameters) {
+  const BodyParameters body = body_from_json(parameters);
+  return {std::make_shared<const Robot>(make_robot(package_models(), body)), "", body_to_json(body).dump()};
 }
 
 const PyModel& reference_model() {
@@ -56,12 +60,21 @@ py::list joint_names(const Model& model) {
 void bind_model(py::module_& m) {
   py::class_<PyModel>(m, "Model",
                       R"(A robot: Model() is the reference body shipped with the package; Model(path) loads a
-models folder (bopbop.urdf and human_gait/, as the command line's --models) or a .urdf file (with
-the package's human gait data). ModelError names what is wrong with a file.)")
-      .def(py::init([](const py::object& path) {
+models folder (bopbop.urdf and human_gait/, as the command line's --models) or a .urdf file of
+your own (with the package's human gait data); Model(body={"height": 1.6, "mass": 60}) makes a
+body of Winter's proportions (api.md "Body": height, mass, hip_width, foot_length, foot_width,
+trunk_mass_share; unset ones scale with the height). ModelError names what is wrong with a file,
+ParameterError the body's field out of its range.)")
+      .def(py::init([](const py::object& path, const py::object& body) {
+             if (!body.is_none()) {
+               if (!path.is_none()) throw ParameterError("body", "give a path or a body, not both");
+               return made(to_json(body));
+             }
              return path.is_none() ? reference_model() : load(path.cast<std::string>());
            }),
-           py::arg("path") = py::none())
+           py::arg("path") = py::none(), py::kw_only(), py::arg("body") = py::none())
+      .def_property_readonly(
+          "urdf", [](const PyModel& p) { return p.robot->urdf; }, "the body's URDF text")
       .def_readonly("path", &PyModel::path)
       .def_property_readonly("description", [](const PyModel& p) { return p.robot->model.description; })
       .def_property_readonly(
@@ -82,13 +95,20 @@ the package's human gait data). ModelError names what is wrong with a file.)")
                             py::arg("width") = p.robot->model.sole.width);
           },
           "{'length', 'width'} (m)")
-      .def(py::pickle(  // by path; the reference robot as the other process's own reference (its package's copy)
-          [](const PyModel& p) { return py::make_tuple(p.robot == reference_model().robot ? "" : p.path); },
-          [](const py::tuple& state) {
-            const auto path = state[0].cast<std::string>();
-            return path.empty() ? reference_model() : load(path);
-          }))
-      .def("__repr__", [](const PyModel& p) { return "Model('" + p.path + "')"; });
+      .def_property_readonly(
+          "body",
+          [](const PyModel& p) { return p.body.empty() ? py::none() : to_python(nlohmann::json::parse(p.body)); },
+          "the body parameters it was made from (a dict), or None for a file")
+      .def(
+          py::pickle(  // by path or body; the reference robot as the other process's own reference (its package's copy)
+              [](const PyModel& p) { return py::make_tuple(p.robot == reference_model().robot ? "" : p.path, p.body); },
+              [](const py::tuple& state) {
+                const auto path = state[0].cast<std::string>(), body = state[1].cast<std::string>();
+                if (!body.empty()) return made(nlohmann::json::parse(body));
+                return path.empty() ? reference_model() : load(path);
+              }))
+      .def("__repr__",
+           [](const PyModel& p) { return p.body.empty() ? "Model('" + p.path + "')" : "Model(body=" + p.body + ")"; });
 }
 
 void bind_result(py::module_& m) {

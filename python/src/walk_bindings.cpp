@@ -4,8 +4,12 @@
 #include "bindings.hpp"
 
 #include "engine/director.hpp"
+#include "engine/model_mismatch.hpp"
+#include "engine/solution_io.hpp"
 
 #include <pybind11/stl.h>
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <mutex>
@@ -60,15 +64,18 @@ py::array block(const std::vector<T>& values, std::vector<py::ssize_t> shape) {
 /// The Director and the robot it walks, one advance at a time; any thread, one call at a time.
 class PyWalk {
  public:
-  PyWalk(const py::object& gait, const py::object& model, const DirectorRates& rates)
+  PyWalk(const py::object& gait, const py::object& model, const DirectorRates& rates, const py::object& mismatch)
       : model_(model_or_reference(model)),
-        solve_rate_(std::min(rates.motion, SolveOptions::kRate.max)) {  // samples at the motion rate where it can
+        solve_rate_(std::min(rates.motion, SolveOptions::kRate.max)),  // samples at the motion rate where it can
+        mismatch_(mismatch.is_none() ? ModelMismatch{} : mismatch_from_json(to_json(mismatch))),
+        simulated_(mismatched(model_.robot->model, mismatch_)) {
     const GaitParameters g = gait.is_none() ? GaitParameters{} : gait.cast<GaitParameters>();
     SolveOptions solve;
     solve.rate = solve_rate_;
     py::gil_scoped_release release;
     auto solved = std::make_shared<const Solution>(solve_gait(model_.robot->model, model_.robot->human, g, solve));
-    director_ = std::make_unique<Director>(*model_.robot, solved, rates);
+    director_ = std::make_unique<Director>(*model_.robot, solved, rates, Control::balance,
+                                           mismatch_.empty() ? nullptr : &simulated_);
   }
 
   py::object advance(double seconds) {
@@ -137,7 +144,9 @@ class PyWalk {
   }
 
   PyModel model_;
-  double solve_rate_;  // Hz, samples of the gaits it walks
+  double solve_rate_;       // Hz, samples of the gaits it walks
+  ModelMismatch mismatch_;  // how the robot simulated differs from the model
+  Model simulated_;         // the robot simulated: mismatched(model, mismatch_)
   std::unique_ptr<Director> director_;
   std::mutex mutex_;  // one tick or post at a time
 };
@@ -153,16 +162,19 @@ frames as numpy arrays in the world frame (x forward, y left, z up): index, time
 support_foot, tipping, power (W), q and joint_power (n, 8), zmp, com, pen (n, 3), link_position
 (n, links, 3) and link_orientation (n, links, 4; unit quaternions w, x, y, z). A push, a reset or a
 gait change is posted to the Director's mailbox and applies at the next tick (a gait from the
-next step boundary).)")
-      .def(py::init([](const py::object& gait, const py::object& model, double display, double motion, double world) {
+next step boundary). mismatch=[{"link": "trunk", "mass_scale": 1.15, "com_shift": [0.02, 0, 0]}]
+simulates a robot that differs from the model the gait was solved on and the feedback computes
+with (api.md "Model uncertainty"); ParameterError names a bad field.)")
+      .def(py::init([](const py::object& gait, const py::object& model, double display, double motion, double world,
+                       const py::object& mismatch) {
              DirectorRates rates;
              rates.display = display;
              rates.motion = motion;
              rates.world = world;
-             return std::make_unique<PyWalk>(gait, model, rates);
+             return std::make_unique<PyWalk>(gait, model, rates, mismatch);
            }),
            py::arg("gait") = py::none(), py::arg("model") = py::none(), py::kw_only(), py::arg("display_rate") = 60.0,
-           py::arg("motion_rate") = 1000.0, py::arg("world_rate") = 100.0)
+           py::arg("motion_rate") = 1000.0, py::arg("world_rate") = 100.0, py::arg("mismatch") = py::none())
       .def("advance", &PyWalk::advance, py::arg("seconds"),
            "Walks `seconds` of simulated time (display ticks, at least one) and returns their frames.")
       .def(

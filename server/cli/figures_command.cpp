@@ -99,7 +99,9 @@ SubcommandEntry figures_subcommand() {
            "Reproduce the paper's Figures 4 to 7: both sweeps, their CSV and JSON, PNG and SVG plots (gnuplot).",
            {{"out", "DIR", "folder to write the figures into, created if missing (required)", ""},
             {"jobs", "N", "worker threads and gnuplot processes, 0 for every core", "0"},
-            kModelsFlag}},
+            kModelsFlag,
+            kBodyFlag,
+            kUrdfFlag}},
           run_figures};
 }
 

@@ -130,7 +130,9 @@ SubcommandEntry optimize_subcommand() {
             {"format", "json|summary", "output: the result as JSON, or a readable summary", "json"},
             {"jobs", "N", "worker threads, 0 for every core", "0"},
             kOutFlag,
-            kModelsFlag}},
+            kModelsFlag,
+            kBodyFlag,
+            kUrdfFlag}},
           run_optimize};
 }
 

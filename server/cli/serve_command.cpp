@@ -49,7 +49,6 @@ struct ServeOptions {
   std::chrono::seconds idle{30};
   std::chrono::seconds auto_reset = LiveSimulation::kAutoReset;  // a fallen walk nobody watches starts again
   AccessPolicy access;
-  std::string urdf;  // the robot's URDF text, for Foxglove's /robot_description
   std::uintmax_t recording_bytes = ApiLimits{}.recording_bytes;  // of the recordings kept on disk
 };
 
@@ -92,7 +91,6 @@ struct Server {
         optimizations(robot, api_limits),
         presets(options.data, api_limits.presets),
         recordings(std::filesystem::path(options.data) / "recordings", api_limits.recordings, options.recording_bytes),
-        urdf(options.urdf),
         web(options.web),
         connections(options.max_connections),
         workers(robot, api_limits.solves_waiting,
@@ -106,7 +104,7 @@ struct Server {
                 optimizations,
                 presets,
                 recordings,
-                urdf,
+                robot.urdf,
                 api_limits,
                 workers,
                 figures,
@@ -117,7 +115,7 @@ struct Server {
                 model_to_json(robot.model).dump(),
                 ""},
         router(context),
-        foxglove(context, access, streams, foxglove_counters, options.urdf),
+        foxglove(context, access, streams, foxglove_counters, robot.urdf),
         site(access, web,
              [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); },
              {"/ws", "/foxglove"}),
@@ -160,7 +158,6 @@ struct Server {
   OptimizationJobs optimizations;
   PresetStore presets;
   RecordingStore recordings;
-  const std::string urdf;  // the robot's URDF text
   StaticFiles web;
   ConnectionLimit connections;
   net::thread_pool solvers{std::max(1u, std::thread::hardware_concurrency())};
@@ -255,7 +252,6 @@ ServeOptions options_of(const Arguments& args) {
   }
   options.web = args.text("web");
   options.data = data_folder(args);
-  options.urdf = urdf_text_flag(args);
   return options;
 }
 
@@ -284,7 +280,9 @@ SubcommandEntry serve_subcommand() {
             {"port", "PORT", "TCP port (0 to 65535; 0 picks a free one, printed at start)", "8080"},
             {"web", "DIR", "folder of the front end: the built page, or `web` (the source) for its unbundled modules",
              BOPBOP_DEFAULT_WEB},
-            {"models", "DIR", "folder with bopbop.urdf and the human gait data", BOPBOP_DEFAULT_MODELS},
+            kModelsFlag,
+            kBodyFlag,
+            kUrdfFlag,
             {"data", "DIR", "folder of the presets and of the recordings (DIR/recordings), created if missing",
              "$XDG_DATA_HOME/bopbop, else ~/.local/share/bopbop"},
             {"max-connections", "N", "open connections at most (HTTP and WebSocket); 503 beyond", "512"},

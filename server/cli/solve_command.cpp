@@ -75,7 +75,9 @@ SubcommandEntry solve_subcommand() {
             kRateFlag,
             {"format", "json|csv|summary", "output: the solution as JSON or CSV, or a readable summary", "json"},
             kOutFlag,
-            kModelsFlag}},
+            kModelsFlag,
+            kBodyFlag,
+            kUrdfFlag}},
           run_solve};
 }
 

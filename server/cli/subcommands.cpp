@@ -6,7 +6,6 @@
 
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #ifndef BOPBOP_DEFAULT_MODELS
@@ -21,7 +20,14 @@ std::string ranged(const std::string& what, const Range& range) {
   return out.str();
 }
 
-const Flag kModelsFlag{"models", "DIR", "folder with bopbop.urdf and the human gait data", BOPBOP_DEFAULT_MODELS};
+const Flag kModelsFlag{"models", "DIR", "folder with bopbop.urdf, Winter's table and the human gait data",
+                       BOPBOP_DEFAULT_MODELS};
+const Flag kBodyFlag{"body", "KEY=VALUE,...",
+                     "a body of Winter's proportions instead of bopbop.urdf: height (m), mass (kg), hip_width, "
+                     "foot_length, foot_width (m), trunk_mass_share (of the mass); unset ones scale with the height",
+                     "the reference body"};
+const Flag kUrdfFlag{"urdf", "FILE",
+                     "your own URDF of BopBop's shape (eight joints, a pen link) instead of bopbop.urdf", ""};
 const Flag kZmpFlag{"zmp", "FILE.json", "ZMP schedule: a JSON array of {until, x, y} (phase, m, m)",
                     "the paper's table"};
 const Flag kRateFlag{"rate", "HZ", ranged("samples per second of each solution", SolveOptions::kRate), "250"};
@@ -31,23 +37,44 @@ const std::string kLengthHelp = ranged("step length, metres", GaitParameters::kL
 
 const std::vector<SubcommandEntry>& subcommands() {
   static const std::vector<SubcommandEntry> list = {solve_subcommand(), sweep_subcommand(),   optimize_subcommand(),
-                                                    walk_subcommand(),  figures_subcommand(), serve_subcommand()};
+                                                    walk_subcommand(),  figures_subcommand(), serve_subcommand(),
+                                                    body_subcommand()};
   return list;
 }
 
-Robot load_robot_flag(const Arguments& args) {
+BodyParameters body_flag(const Arguments& args) {
+  if (!args.has("body")) return {};
+  nlohmann::json fields = nlohmann::json::object();
+  std::istringstream list(args.text("body"));
+  for (std::string pair; std::getline(list, pair, ',');) {
+    const std::size_t equals = pair.find('=');
+    const std::optional<double> value =
+        equals == std::string::npos ? std::nullopt : parse_number(std::string_view(pair).substr(equals + 1));
+    if (!value)
+      throw UsageError("--body takes KEY=NUMBER pairs separated by commas (height=1.6,mass=60), got '" + pair + "'");
+    fields[pair.substr(0, equals)] = *value;
+  }
   try {
-    return load_robot(args.text("models"));
-  } catch (const std::exception& e) {
-    throw UsageError(e.what());
+    const BodyParameters body = body_from_json(fields);
+    validate(body);
+    return body;
+  } catch (const ParameterError& e) {
+    throw UsageError("--body: " + std::string(e.what()));
   }
 }
 
-std::string urdf_text_flag(const Arguments& args) {
-  const std::string path = args.text("models") + "/bopbop.urdf";
-  std::ifstream in(path);
-  if (!in) throw UsageError("--models: cannot read " + path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+Robot load_robot_flag(const Arguments& args) {
+  if (args.has("body") && args.has("urdf")) throw UsageError("--body and --urdf: give one body, not both");
+  const BodyParameters body = body_flag(args);
+  try {
+    if (args.has("urdf")) return robot_from_urdf(args.text("models"), args.text("urdf"));
+    if (args.has("body")) return make_robot(args.text("models"), body);
+    return load_robot(args.text("models"));
+  } catch (const ParameterError& e) {
+    throw UsageError("--body: " + std::string(e.what()));
+  } catch (const std::exception& e) {
+    throw UsageError(e.what());
+  }
 }
 
 GaitParameters gait_from_flags(const Arguments& args, bool period_is_range, bool length_is_range) {

@@ -34,17 +34,20 @@ SubcommandEntry optimize_subcommand();
 SubcommandEntry walk_subcommand();
 SubcommandEntry figures_subcommand();
 SubcommandEntry serve_subcommand();
+SubcommandEntry body_subcommand();
 
 /// Flags more than one subcommand takes.
-extern const Flag kModelsFlag, kZmpFlag, kRateFlag, kOutFlag;
+extern const Flag kModelsFlag, kBodyFlag, kUrdfFlag, kZmpFlag, kRateFlag, kOutFlag;
 extern const std::string kPeriodHelp, kLengthHelp;  // "step period, seconds (0.5 to 1.2)", ...
 /// "what (from to to)", from the engine's own range, so that --help never disagrees with it.
 std::string ranged(const std::string& what, const Range& range);
 
-/// The robot of the --models flag, or a UsageError saying what is wrong with that folder.
+/// The body of --body ("height=1.6,mass=60": body_from_json()'s fields), the reference body
+/// without it; UsageError "--body: ..." for a list that is not KEY=NUMBER pairs or a field refused.
+BodyParameters body_flag(const Arguments& args);
+/// The robot of the --models folder: its bopbop.urdf, the body --body makes, or the --urdf file
+/// (one of the two at most), with the folder's human gait data. UsageError saying what is wrong.
 Robot load_robot_flag(const Arguments& args);
-/// The text of the --models folder's bopbop.urdf (for /robot_description), or a UsageError.
-std::string urdf_text_flag(const Arguments& args);
 
 /// The gait of --period, --length and --zmp: the paper's reference gait with the given fields
 /// replaced (a flag that is a swept range is left to the caller). Not validated: solve_gait does

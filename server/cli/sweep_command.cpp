@@ -97,7 +97,9 @@ SubcommandEntry sweep_subcommand() {
             {"format", "json|csv", "output format", "json"},
             {"jobs", "N", "worker threads, 0 for every core", "0"},
             kOutFlag,
-            kModelsFlag}},
+            kModelsFlag,
+            kBodyFlag,
+            kUrdfFlag}},
           run_sweep};
 }
 

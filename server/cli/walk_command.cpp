@@ -8,12 +8,15 @@
 #include "api/frame_json.hpp"
 #include "api/recording_files.hpp"
 #include "engine/director.hpp"
+#include "engine/model_mismatch.hpp"
+#include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <utility>
 
@@ -27,7 +30,26 @@ struct WalkOptions {
   std::string record;  // FILE.mcap, or empty
   GaitParameters gait;
   DirectorRates rates;
+  ModelMismatch mismatch;  // how the simulated robot differs from the model (--mismatch)
 };
+
+// --mismatch: a JSON array, given inline (it starts with '[') or as a file.
+ModelMismatch mismatch_flag(const Arguments& args) {
+  if (!args.has("mismatch")) return {};
+  std::string text = args.text("mismatch");
+  if (text.rfind('[', 0) != 0) {
+    std::ifstream in(text);
+    if (!in) throw UsageError("--mismatch: cannot read " + text);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  try {
+    return mismatch_from_json(nlohmann::json::parse(text));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError("--mismatch: not JSON: " + std::string(e.what()));
+  } catch (const ParameterError& e) {
+    throw UsageError("--mismatch: " + std::string(e.what()));
+  }
+}
 
 WalkOptions walk_options(const Arguments& args) {
   WalkOptions o;
@@ -44,6 +66,7 @@ WalkOptions walk_options(const Arguments& args) {
   o.rates.display = args.number("rate-display", DirectorRates::kDisplay, "Hz");
   o.rates.motion = args.number("rate-motion", DirectorRates::kMotion, "Hz");
   o.rates.world = args.number("rate-world", DirectorRates::kWorld, "Hz");
+  o.mismatch = mismatch_flag(args);
   return o;
 }
 
@@ -55,7 +78,10 @@ class CsvFrames {
     out_ << "# bopbop walk: step_period " << o.gait.step_period << " s, step_length " << o.gait.step_length << " m, "
          << o.steps << " steps; rates: display " << o.rates.display << " Hz, motion " << o.rates.motion << " Hz, world "
          << o.rates.world << " Hz\n"
-         << "# world frame: x forward, y left, z up; m, rad, W; link orientations are unit quaternions w x y z;"
+         << "# body: " << model.description << "\n";
+    if (!o.mismatch.empty())
+      out_ << "# mismatch (the robot simulated, against the model): " << mismatch_to_json(o.mismatch).dump() << "\n";
+    out_ << "# world frame: x forward, y left, z up; m, rad, W; link orientations are unit quaternions w x y z;"
             " time is the simulated state's\n";
     out_ << "index,time,step,support,tipping,power,zmp_x,zmp_y,zmp_z,com_x,com_y,com_z,pen_x,pen_y,pen_z";
     for (const Joint& j : model.joints) out_ << ",q:" << j.name;
@@ -94,10 +120,9 @@ class JsonFrames {
 // --record: the MCAP file of the server's recordings, written as the frames come.
 class McapFrames {
  public:
-  McapFrames(const Robot& robot, const WalkOptions& o, std::string urdf)
-      : file_(o.record, std::ios::binary), urdf_(std::move(urdf)) {
+  McapFrames(const Robot& robot, const WalkOptions& o) : file_(o.record, std::ios::binary) {
     if (!file_) throw UsageError("--record: cannot write " + o.record);
-    writer_ = std::make_unique<api::McapRecordingWriter>(robot.model, urdf_, o.rates.display, file_);
+    writer_ = std::make_unique<api::McapRecordingWriter>(robot.model, robot.urdf, o.rates.display, file_);
   }
   void write(const Frame& f, const Director& director) {
     if (!frame_.gait || f.step != frame_.frame.step || f.tipping) {
@@ -112,7 +137,6 @@ class McapFrames {
 
  private:
   std::ofstream file_;
-  std::string urdf_;
   std::unique_ptr<api::McapRecordingWriter> writer_;
   api::RecordedFrame frame_;
 };
@@ -145,9 +169,15 @@ int run_walk(const Arguments& args) {
   }
   Output output(args);
   std::ostream& out = output.stream();
-  Director director(robot, gait, o.rates);
+  Model simulated;
+  try {
+    simulated = mismatched(robot.model, o.mismatch);
+  } catch (const ParameterError& e) {
+    throw UsageError("--mismatch: " + std::string(e.what()));
+  }
+  Director director(robot, gait, o.rates, Control::balance, o.mismatch.empty() ? nullptr : &simulated);
   std::unique_ptr<McapFrames> record;
-  if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o, urdf_text_flag(args));
+  if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o);
   bool walked;
   if (o.format == "csv") {
     CsvFrames writer(robot.model, o, out);
@@ -181,7 +211,13 @@ SubcommandEntry walk_subcommand() {
         kOutFlag,
         {"record", "FILE.mcap", "also write the walk there as MCAP, as the server records it (docs/api.md, Recordings)",
          ""},
-        kModelsFlag}},
+        {"mismatch", "JSON|FILE.json",
+         "model uncertainty: the simulated robot's links differ from the model's, [{link, mass_scale, "
+         "inertia_scale, com_shift: [x, y, z] m}], inline or in a file",
+         "none"},
+        kModelsFlag,
+        kBodyFlag,
+        kUrdfFlag}},
       run_walk};
 }
 

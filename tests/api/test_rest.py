@@ -2,12 +2,13 @@
 errors (api.md)."""
 import json
 import os
+import subprocess
 import sys
 import time
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from bopbop_server import ServerTestCase  # noqa: E402
+from bopbop_server import BOPBOP, ServerTestCase  # noqa: E402
 
 # Inside every range, but with the ZMP pinned at the sole's front outer corner for the whole
 # step no periodic gait exists: the trunk falls over.
@@ -323,6 +324,34 @@ class Rest(ServerTestCase):
         self.assertError(self.server.json("GET", "/api/presets/%2e%2e"), 400, "invalid_parameter", "name")
         self.assertError(self.server.json("PUT", "/api/presets/ok", {"step_period": 3}),
                          400, "invalid_parameter", "step_period")
+
+
+class ServedBody(ServerTestCase):
+    """`bopbop serve --body`: the server draws, solves and walks the body it was given, the one
+    `bopbop solve --body` solves (the CLI is the independent path here)."""
+
+    server_options = {"extra": ["--body", "height=1.6,mass=60"]}
+
+    def test_the_model_the_solves_and_the_walk_are_the_given_body(self):
+        status, model = self.server.json("GET", "/api/model")
+        self.assertEqual(status, 200)
+        self.assertAlmostEqual(model["mass"], 60.0, places=9)
+        self.assertIn("height=1.6 m mass=60 kg", model["description"])
+        status, solved = self.server.json("POST", "/api/solve", {})
+        self.assertEqual(status, 200, solved)
+        cli = subprocess.run([BOPBOP, "solve", "--body", "height=1.6,mass=60"], capture_output=True, check=True)
+        expected = json.loads(cli.stdout)["summary"]
+        for field in ("mean_power", "peak_power", "energy_per_step", "trunk_roll_max"):
+            self.assertEqual(solved["summary"][field], expected[field], field)
+        ws = self.server.websocket()
+        try:
+            frames = [m for _, m in ws.messages(1.0, "state")]
+        finally:
+            ws.close()
+        self.assertTrue(frames)
+        # The pen at the top of the trunk: 0.818 H above the sole standing, 1.31 m for this body
+        # (0.82 m for the reference); walking, the knees bend it a few centimetres lower.
+        self.assertGreater(min(f["pen"][2] for f in frames), 1.2)
 
 
 if __name__ == "__main__":

@@ -143,5 +143,40 @@ check "infeasible" run 3 solve --zmp "$tmp/toes.json"
 check "infeasible one line" one_line
 check "infeasible reason" err_has 'trunk leaves its joint limits'
 
+# Bodies: `bopbop body` is the committed reference URDF byte for byte; a body made by --body
+# solves and walks, and the same body written out and given back by --urdf solves the same.
+models=$(cd "$(dirname "$0")/../../models" && pwd)
+check "body is the reference" run 0 body
+check "body byte for byte" cmp "$tmp/out" "$models/bopbop.urdf"
+check "body --out" run 0 body --body height=1.6,mass=60 --out "$tmp/big.urdf"
+check "body states its size" grep -q 'bopbop-body: height=1.6 m mass=60 kg hip_width=0.1 H' "$tmp/big.urdf"
+check "solve --body" run 0 solve --body height=1.6,mass=60 --format summary
+grep -v 'solved in' "$tmp/out" >"$tmp/by_body.txt"
+check "solve --urdf" run 0 solve --urdf "$tmp/big.urdf" --format summary
+grep -v 'solved in' "$tmp/out" >"$tmp/by_urdf.txt"
+check "--urdf solves as --body" cmp "$tmp/by_body.txt" "$tmp/by_urdf.txt"
+check "a 1.6 m body needs more power" bash -c "! cmp -s '$tmp/by_body.txt' <('$bopbop' solve --format summary | grep -v 'solved in')"
+check "walk --body" run 0 walk --body height=1.6,mass=60,foot_length=0.26 --steps 6 --format csv
+check "body out of range" run 2 solve --body height=9
+check "body range named" err_has 'height must be between 0.3 and 2.5 m, got 9'
+check "body share of height" run 2 body --body height=1.6,hip_width=0.6
+check "body share named" err_has 'hip_width must be between 0.064 and 0.48 m (0.04 to 0.3 of the height 1.6 m), got 0.6'
+check "body unknown field" run 2 body --body size=2
+check "body unknown named" err_has 'unknown field size'
+check "body not pairs" run 2 body --body 1.6
+check "body not pairs said" err_has 'KEY=NUMBER'
+check "body and urdf" run 2 solve --body height=1.6 --urdf "$tmp/big.urdf"
+grep -v 'pen' "$tmp/big.urdf" >"$tmp/no_pen.urdf"
+check "urdf without a pen" run 2 solve --urdf "$tmp/no_pen.urdf"
+check "urdf fault named" err_has 'pen'
+check "urdf fault one line" one_line
+
+# Model uncertainty: the simulated robot differs from the model; said in the CSV's header.
+check "walk --mismatch" run 0 walk --steps 4 --mismatch '[{"link": "trunk", "mass_scale": 1.15, "com_shift": [0.02, 0, 0]}]'
+check "mismatch in the header" out_has '^# mismatch (the robot simulated, against the model): \[{"com_shift":\[0.02,0.0,0.0\]'
+echo '[{"link": "tail"}]' >"$tmp/tail.json"
+check "mismatch bad link" run 2 walk --mismatch "$tmp/tail.json"
+check "mismatch bad link named" err_has "mismatch\[0\].link: the model has no link 'tail'"
+
 echo "$passed passed, $failed failed"
 ((failed == 0))

@@ -29,7 +29,7 @@ LegGeometry body(double scale) {
   LegGeometry g;
   g.thigh = 0.245 * scale;  // Winter: hip (0.530 H) to knee (0.285 H)
   g.shank = 0.246 * scale;  // Winter: knee (0.285 H) to ankle (0.039 H)
-  // The sole centre is a quarter of the 0.152 H foot ahead of the ankle (scripts/make_urdf.py), and
+  // The sole centre is a quarter of the 0.152 H foot ahead of the ankle (engine/body.cpp), and
   // the ankle is Winter's 0.039 H above the sole.
   g.ankle_from_sole = Vec3(-0.038, 0.0, 0.039) * scale;
   g.hip_width = 0.10 * scale;                         // the URDF's hip_width = 0.1 H

@@ -68,6 +68,23 @@ def test_a_model_folder_and_a_urdf_give_the_reference_robot():
     assert bopbop.Model().mass == pytest.approx(REFERENCE_MASS, abs=MASS_ABS)
 
 
+def test_a_body_from_parameters_solves_as_the_cli_body_and_pickles_by_its_parameters():
+    model = bopbop.Model(body={"height": 1.6, "mass": 60})
+    assert model.mass == pytest.approx(60.0, abs=MASS_ABS) and model.body == {"height": 1.6, "mass": 60.0}
+    assert "bopbop-body: height=1.6 m mass=60 kg" in model.urdf
+    expected = cli_json("solve", "--body", "height=1.6,mass=60", "--rate", "50", "--format", "json")
+    result = bopbop.solve(model=model, rate=50)
+    assert numpy.array_equal(result.torque, numpy.array(expected["samples"]["torque"]))
+    again = pickle.loads(pickle.dumps(model))
+    assert again.body == model.body and numpy.array_equal(bopbop.solve(model=again, rate=50).torque, result.torque)
+    with pytest.raises(bopbop.ParameterError) as refused:
+        bopbop.Model(body={"height": 1.6, "hip_width": 0.6})
+    assert refused.value.field == "hip_width" and "0.04 to 0.3 of the height 1.6 m" in str(refused.value)
+    with pytest.raises(bopbop.ParameterError) as refused:
+        bopbop.Model(body={"size": 2})
+    assert refused.value.field == "size"
+
+
 def test_the_sample_arrays_are_views_of_the_engine_buffer():
     result = bopbop.solve()
     q = result.q
@@ -294,6 +311,17 @@ def test_a_walk_is_pushed_changed_and_reset():
 
 
 # ---- the cheapest gait ----------------------------------------------------------------------
+
+def test_a_walk_on_a_mismatched_robot_walks_otherwise_and_bad_fields_are_named():
+    heavy = [{"link": "trunk", "mass_scale": 1.15, "com_shift": [0.02, 0, 0]}]
+    mismatched = bopbop.Walk(mismatch=heavy).advance(5.0)
+    nominal = bopbop.Walk().advance(5.0)
+    assert not mismatched.tipping.any()
+    assert numpy.abs(mismatched.com - nominal.com).max() > 1e-3  # m: the simulated robot is not the model
+    with pytest.raises(bopbop.ParameterError) as refused:
+        bopbop.Walk(mismatch=[{"link": "trunk", "mass_scale": 5}])
+    assert refused.value.field == "mismatch[0].mass_scale" and "0.5 and 2" in str(refused.value)
+
 
 def test_optimize_equals_the_cli():
     expected = cli_json("optimize", "--vary", "step_period", "--criterion", "positive_work_per_metre")

@@ -392,7 +392,8 @@ describe('BopBop in the browser', () => {
     assert.ok(inView, 'the summary in view after Apply');
     await until(async () => /^Walking the new gait since step \d+\.$/.test(await text('#gait-status')),
       { timeout: 20000, message: 'the arrival' }).catch(async (e) => { throw new Error(`${e.message}: ${await text('#gait-status')} / ${await text('#summary-pending')}`); });
-    assert.equal(await text('#summary-pending'), '', 'no "on its way" once it has arrived');
+    // The pending line is GET /api/gait's, read again on the arrival: a moment after the status.
+    await until(async () => (await text('#summary-pending')) === '', { timeout: 5000, message: 'no "on its way" once it has arrived' });
     assert.match(await page.locator('#summary-list').textContent(), /0\.220 m/);
     assert.equal(await page.locator('#gait-differs').isVisible(), false);
     // The form tells when it holds another gait than the one walked.

@@ -226,7 +226,8 @@ describe('the timeline', () => {
     await page.keyboard.press('<');
     await page.keyboard.press('<');
     await page.keyboard.press('[');       // and starts 120 frames before
-    await page.keyboard.press('.');       // anywhere, then the end again
+    await page.keyboard.press('.');       // anywhere, then the end again: the frame kept, not
+    await page.keyboard.press(',');       // the newest (live frames go on arriving while paused)
     await page.keyboard.press('>');
     await page.keyboard.press('>');
     await page.keyboard.press(']');
