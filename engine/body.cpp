@@ -100,9 +100,9 @@ double value(const std::string& text) { return *parse_number(text); }
 constexpr double kReferenceHipWidth = 0.10;  // hip joint spacing
 constexpr double kWaistAboveHip = 0.05;      // waist joints above the hip line: Winter gives no L4-L5 height
 constexpr double kPelvisDepth = 0.10;        // pelvis box along x
-constexpr double kTrunkDepth = 0.12, kTrunkWidth = 0.18;       // trunk box section (x, y)
-constexpr double kThighSection = 0.06, kShankSection = 0.05;   // square section of the leg boxes
-constexpr double kAnkleFromHeel = 0.25;   // foot lengths from the heel to the ankle
+constexpr double kTrunkDepth = 0.12, kTrunkWidth = 0.18;      // trunk box section (x, y)
+constexpr double kThighSection = 0.06, kShankSection = 0.05;  // square section of the leg boxes
+constexpr double kAnkleFromHeel = 0.25;                       // foot lengths from the heel to the ankle
 constexpr double kMalleolusToMt2 = 0.75;  // foot lengths: Winter's inertial foot segment, malleolus to MT II head
 constexpr double kSoleThickness = 0.5;    // ankle heights: thickness of the sole (collision and visual) box
 constexpr double kEffortAt30Kg = 30.0;    // N m, scaled with M: nominal
@@ -158,9 +158,7 @@ struct Proportions {
     return p.trunk_mass_share ? *p.trunk_mass_share * M + mass_of(t.pelvis) : value(t.hat.mass) * M;
   }
   double trunk_mass() const { return hat_mass() - mass_of(t.pelvis); }
-  double total_mass() const {
-    return hat_mass() + 2 * (mass_of(t.thigh) + mass_of(t.shank) + mass_of(t.foot));
-  }
+  double total_mass() const { return hat_mass() + 2 * (mass_of(t.thigh) + mass_of(t.shank) + mass_of(t.foot)); }
 };
 
 // ---- URDF elements -------------------------------------------------------------------------------
@@ -173,18 +171,30 @@ std::string comment(const std::string& text, const std::string& indent = "") {
 
 std::string inertial_xml(double mass, const Triple& com, const Triple& diagonal) {
   return "    <inertial>\n"
-         "      <origin xyz=\"" + vec(com) + "\" rpy=\"0 0 0\"/>\n"
-         "      <mass value=\"" + fmt(mass) + "\"/>\n"
-         "      <inertia ixx=\"" + fmt(diagonal[0]) + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + fmt(diagonal[1]) +
-         "\" iyz=\"0\" izz=\"" + fmt(diagonal[2]) + "\"/>\n"
+         "      <origin xyz=\"" +
+         vec(com) +
+         "\" rpy=\"0 0 0\"/>\n"
+         "      <mass value=\"" +
+         fmt(mass) +
+         "\"/>\n"
+         "      <inertia ixx=\"" +
+         fmt(diagonal[0]) + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + fmt(diagonal[1]) + "\" iyz=\"0\" izz=\"" +
+         fmt(diagonal[2]) +
+         "\"/>\n"
          "    </inertial>\n";
 }
 
 std::string box_xml(const std::string& tag, const Triple& centre, const Triple& size) {
-  return "    <" + tag + ">\n"
-         "      <origin xyz=\"" + vec(centre) + "\" rpy=\"0 0 0\"/>\n"
-         "      <geometry><box size=\"" + vec(size) + "\"/></geometry>\n"
-         "    </" + tag + ">\n";
+  return "    <" + tag +
+         ">\n"
+         "      <origin xyz=\"" +
+         vec(centre) +
+         "\" rpy=\"0 0 0\"/>\n"
+         "      <geometry><box size=\"" +
+         vec(size) +
+         "\"/></geometry>\n"
+         "    </" +
+         tag + ">\n";
 }
 
 std::string link_xml(const std::string& name, const std::string& source, const std::string& body = "") {
@@ -222,16 +232,18 @@ double pelvis_com_z(const Proportions& b) { return (1 - value(b.t.pelvis.com)) *
 std::string pelvis_link(const Proportions& b) {
   const double m = b.mass_of(b.t.pelvis);
   const std::string source =
-      "Winter Table 4.1 'pelvis' (L4-L5 / greater trochanter): mass " + b.t.pelvis.mass + " M; COM " +
-      b.t.pelvis.com +
+      "Winter Table 4.1 'pelvis' (L4-L5 / greater trochanter): mass " + b.t.pelvis.mass + " M; COM " + b.t.pelvis.com +
       " of the waist-to-hip-line length below the waist, on the z axis. Frame at the midpoint of the hip joints. "
-      "Design choices: waist " + fmt(kWaistAboveHip) + " H above the hip line (Winter gives no L4-L5 height); "
-      "inertia of a solid box " + fmt(kPelvisDepth) + " H deep, W wide, " + fmt(kWaistAboveHip) +
+      "Design choices: waist " +
+      fmt(kWaistAboveHip) +
+      " H above the hip line (Winter gives no L4-L5 height); "
+      "inertia of a solid box " +
+      fmt(kPelvisDepth) + " H deep, W wide, " + fmt(kWaistAboveHip) +
       " H tall taken about the COM (Winter gives no radius of gyration for the pelvis); visual: that box.";
   const Triple size{kPelvisDepth * b.H, b.W, b.waist_z};
-  return link_xml("pelvis", source,
-                  inertial_xml(m, {0, 0, pelvis_com_z(b)}, box_inertia(m, size)) +
-                      box_xml("visual", {0, 0, size[2] / 2}, size));
+  return link_xml(
+      "pelvis", source,
+      inertial_xml(m, {0, 0, pelvis_com_z(b)}, box_inertia(m, size)) + box_xml("visual", {0, 0, size[2] / 2}, size));
 }
 
 // Trunk: HAT less the pelvis, its COM placed so that pelvis + trunk have the HAT COM:
@@ -251,20 +263,19 @@ std::string trunk_link(const Proportions& b) {
   const std::string source =
       "Winter Table 4.1 'HAT (head arms trunk)' less 'pelvis': mass (" + hat.mass + " - " + b.t.pelvis.mass +
       ") M (BopBop has no arms or head; their mass is lumped in the trunk so that the body totals M). Frame at "
-      "the waist joints; the trunk runs to the glenohumeral height, " + hat.length +
-      " H above the hip line (Fig. 4.1). COM placed so that pelvis + trunk have the HAT COM, " + hat.com +
+      "the waist joints; the trunk runs to the glenohumeral height, " +
+      hat.length + " H above the hip line (Fig. 4.1). COM placed so that pelvis + trunk have the HAT COM, " + hat.com +
       " of that length above the hip line. Ixx = Iyy = m (" + hat.rg +
       " L_HAT)^2, the HAT radius of gyration (approximation: the pelvis's share of it is ignored); Izz from a "
-      "solid box " + fmt(kTrunkDepth) + " H x " + fmt(kTrunkWidth) +
-      " H x trunk length (design choice); visual: that box.";
+      "solid box " +
+      fmt(kTrunkDepth) + " H x " + fmt(kTrunkWidth) + " H x trunk length (design choice); visual: that box.";
   return link_xml("trunk", source,
                   inertial_xml(m, {0, 0, trunk_com_z(b)}, {i_pitch, i_pitch, box_inertia(m, size)[2]}) +
                       box_xml("visual", {0, 0, size[2] / 2}, size));
 }
 
 // Leg segments: Winter's mass, COM and rg; the long-axis inertia from a box.
-std::string long_segment_link(const Proportions& b, const std::string& name, const WinterSegment& s,
-                              double section) {
+std::string long_segment_link(const Proportions& b, const std::string& name, const WinterSegment& s, double section) {
   const double m = b.mass_of(s), length = b.length_of(s);
   const Triple size{section * b.H, section * b.H, length};
   const double i_transverse = m * std::pow(value(s.rg) * length, 2);
@@ -272,9 +283,10 @@ std::string long_segment_link(const Proportions& b, const std::string& name, con
                              s.com + " L below the proximal joint, Ixx = Iyy = m (" + s.rg + " L)^2; L = " + s.length +
                              " H (Fig. 4.1). Izz from a solid box " + fmt(section) + " H x " + fmt(section) +
                              " H x L (design choice); visual: that box.";
-  return link_xml(name, source,
-                  inertial_xml(m, {0, 0, -value(s.com) * length}, {i_transverse, i_transverse, box_inertia(m, size)[2]}) +
-                      box_xml("visual", {0, 0, -length / 2}, size));
+  return link_xml(
+      name, source,
+      inertial_xml(m, {0, 0, -value(s.com) * length}, {i_transverse, i_transverse, box_inertia(m, size)[2]}) +
+          box_xml("visual", {0, 0, -length / 2}, size));
 }
 
 std::string foot_link(const Proportions& b, const std::string& name) {
@@ -287,13 +299,15 @@ std::string foot_link(const Proportions& b, const std::string& name) {
       " M; Fig. 4.1: length " + foot.length + " H, breadth " + fmt(b.t.foot_breadth) + " H, ankle height " +
       fmt(b.t.ankle_height) + " H. Frame at the ankle joint. Design choices: the ankle is " + fmt(kAnkleFromHeel) +
       " foot lengths ahead of the heel; Winter's COM is halfway between malleolus and MT II head; it is taken at "
-      "the sole centre, x = " + fmt(kAnkleFromHeel) +
+      "the sole centre, x = " +
+      fmt(kAnkleFromHeel) +
       " foot lengths, z = -0.5 ankle height (approximation: halfway along the malleolus to MT II line would be "
-      "x = " + fmt(0.5 * kMalleolusToMt2) + " foot lengths); Iyy = m (" + foot.rg +
+      "x = " +
+      fmt(0.5 * kMalleolusToMt2) + " foot lengths); Iyy = m (" + foot.rg +
       " l)^2 with the malleolus to MT II length l taken as " + fmt(kMalleolusToMt2) +
       " foot lengths; Ixx, Izz from a solid box foot length x breadth x ankle height. Collision (the sole) and "
-      "visual: a box foot length x breadth x " + fmt(kSoleThickness) +
-      " ankle height whose bottom face is the sole.";
+      "visual: a box foot length x breadth x " +
+      fmt(kSoleThickness) + " ankle height whose bottom face is the sole.";
   // The sole box: its bottom face is the sole, ankle height below the ankle.
   const double thickness = kSoleThickness * b.ankle_height;
   const Triple centre{b.sole_x, 0, -b.ankle_height + thickness / 2};
@@ -319,7 +333,8 @@ std::string leg_xml(const Proportions& b, const std::string& side, double latera
 
 std::string upper_body_xml(const Proportions& b) {
   return pelvis_link(b) +
-         joint_xml("waist_pitch", "revolute", "pelvis", "waist", {0, 0, b.waist_z}, Actuation{kPitch, kWaistLimits, b.M}) +
+         joint_xml("waist_pitch", "revolute", "pelvis", "waist", {0, 0, b.waist_z},
+                   Actuation{kPitch, kWaistLimits, b.M}) +
          link_xml("waist", "massless link between the two waist joints (no <inertial>; urdfdom accepts that)") +
          joint_xml("waist_roll", "revolute", "waist", "trunk", {0, 0, 0}, Actuation{kRoll, kWaistLimits, b.M}) +
          trunk_link(b) + joint_xml("pen_joint", "fixed", "trunk", "pen", {0, 0, b.trunk_length}) +
@@ -332,7 +347,8 @@ std::string upper_body_xml(const Proportions& b) {
 
 // "bopbop-body: height=1 m mass=30 kg hip_width=0.1 H", and the fields set instead of Winter's.
 std::string body_line(const Proportions& b) {
-  std::string line = "bopbop-body: height=" + fmt(b.H) + " m mass=" + fmt(b.M) + " kg hip_width=" + fmt(b.W / b.H) + " H";
+  std::string line =
+      "bopbop-body: height=" + fmt(b.H) + " m mass=" + fmt(b.M) + " kg hip_width=" + fmt(b.W / b.H) + " H";
   if (b.p.foot_length) line += " foot_length=" + fmt(*b.p.foot_length) + " m";
   if (b.p.foot_width) line += " foot_width=" + fmt(*b.p.foot_width) + " m";
   if (b.p.trunk_mass_share) line += " trunk_mass_share=" + fmt(*b.p.trunk_mass_share);
@@ -366,8 +382,8 @@ std::string header(const Proportions& b) {
       "",
       body_line(b),
       "",
-      "Scaled to a body of height H = " + H + " m and mass M = " + M + " kg (total of the links: " +
-          fmt(b.total_mass()) + " kg);",
+      "Scaled to a body of height H = " + H + " m and mass M = " + M +
+          " kg (total of the links: " + fmt(b.total_mass()) + " kg);",
       "hip joint spacing W = " + W + " H = " + fmt(b.W) + " m."};
   for (const std::string& line : set_instead(b)) lines.push_back(line);
   const std::vector<std::string> rest = {
@@ -474,7 +490,8 @@ void validate(const BodyParameters& body) {
   check_share_of_height("hip_width", body.hip_width, BodyParameters::kHipWidth, body.height);
   check_share_of_height("foot_length", body.foot_length, BodyParameters::kFootLength, body.height);
   check_share_of_height("foot_width", body.foot_width, BodyParameters::kFootWidth, body.height);
-  if (body.trunk_mass_share) check_range("trunk_mass_share", *body.trunk_mass_share, BodyParameters::kTrunkMassShare, "");
+  if (body.trunk_mass_share)
+    check_range("trunk_mass_share", *body.trunk_mass_share, BodyParameters::kTrunkMassShare, "");
 }
 
 std::string body_urdf(const BodyParameters& body, const Anthropometry& table) {

@@ -12,8 +12,7 @@ namespace {
 Link& named_link(Model& model, const std::string& field, const std::string& name) {
   const auto it = std::find_if(model.links.begin(), model.links.end(), [&](const Link& l) { return l.name == name; });
   if (it == model.links.end()) throw ParameterError(field, field + ": the model has no link '" + name + "'");
-  if (!(it->inertia.mass > 0.0))
-    throw ParameterError(field, field + ": link '" + name + "' has no mass to change");
+  if (!(it->inertia.mass > 0.0)) throw ParameterError(field, field + ": link '" + name + "' has no mass to change");
   return *it;
 }
 

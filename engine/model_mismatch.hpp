@@ -13,12 +13,12 @@ namespace bopbop {
 
 /// How one link of the simulated robot differs from the model's.
 struct LinkMismatch {
-  std::string link;                // a link with mass (Model::links' name)
-  double mass_scale = 1.0;         // its mass times this (no unit)
-  double inertia_scale = 1.0;      // its rotational inertia about its mass centre times this (no unit)
-  Vec3 com_shift = Vec3::Zero();   // m, its mass centre moved by this, in the link's frame
+  std::string link;               // a link with mass (Model::links' name)
+  double mass_scale = 1.0;        // its mass times this (no unit)
+  double inertia_scale = 1.0;     // its rotational inertia about its mass centre times this (no unit)
+  Vec3 com_shift = Vec3::Zero();  // m, its mass centre moved by this, in the link's frame
 
-  static constexpr Range kScale{0.5, 2.0};  // of mass_scale and inertia_scale
+  static constexpr Range kScale{0.5, 2.0};   // of mass_scale and inertia_scale
   static constexpr Range kShift{-0.1, 0.1};  // m, each component of com_shift
 };
 /// The links that differ, each named once; empty: the simulated robot is the model.

@@ -2,9 +2,9 @@
 // dynamics, not those of the model the gait was solved on and the feedback computes with. Checked
 // with the independent Newton-Euler pass: the walked motion's torques are what the simulated
 // robot needs for its accelerations, and not what the model would.
+#include "engine/dynamics.hpp"
 #include "engine/model_mismatch.hpp"
 #include "engine/motion_coordinator.hpp"
-#include "engine/dynamics.hpp"
 #include "engine/newton_euler.hpp"
 #include "engine/solution_io.hpp"
 #include "reference_robot.hpp"
