@@ -410,10 +410,15 @@ describe('BopBop in the browser', () => {
   test('a reset drops a change on its way, and the status lines say so rather than wait for it', async () => {
     await live();
     await walkReference();
+    // Paused, the change stays on its way: walking, its first steps could be taken (the status
+    // then says "On its way") before a loaded machine's poll has read "applies over".
+    await page.locator('#sim-pause').click();
+    await until(async () => (await text('#sim-pause')) === 'Resume', { message: 'the Resume label' });
     await page.locator('#period-number').fill('0.5');
     await page.locator('#length-number').fill('0.3');
     await page.locator('#gait-apply').click();
-    await until(async () => /^Solved \(\d+ ms\): applies over the next \d+ steps/.test(await text('#gait-status')), { timeout: 20000, message: 'a change over several steps' });
+    await until(async () => /^Solved \(\d+ ms\): applies over the next \d+ steps/.test(await text('#gait-status')), { timeout: 20000, message: 'a change over several steps' })
+      .catch(async (e) => { throw new Error(`${e.message}: ${await text('#gait-status')}`); });
     await page.locator('#sim-reset').click();
     await until(async () => (await text('#gait-status')) === 'The reset dropped the change on its way: Apply to walk it.', { message: 'the dropped change said' });
     assert.equal(await text('#summary-pending'), '');
