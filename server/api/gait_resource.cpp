@@ -41,7 +41,6 @@ ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Soluti
   Command command;
   command.kind = Command::restart;
   command.plan = {solved};
-  context.live.apply(command);
   json body = solved_gait_json(*solved);
   body["status"] = "walking";
   body["steps"] = 0;
@@ -50,7 +49,7 @@ ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Soluti
   message["type"] = "gait";
   message["step"] = 0;
   message["steps_left"] = 0;
-  announce(context, message);
+  context.live.apply(command, message.dump());
   return http::json_response(200, body);
 }
 
@@ -68,7 +67,6 @@ ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>
   Command command;
   command.kind = Command::set_gait;
   command.plan = change.plan;
-  context.live.apply(command);
   json body = solved_gait_json(*solved);
   body["status"] = "pending";
   body["steps"] = change.plan.size();
@@ -77,7 +75,7 @@ ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>
                                                   " steps, through gaits solved on the way";
   json message = body;
   message["type"] = "gait";
-  announce(context, message);
+  context.live.apply(command, message.dump());
   return http::json_response(200, body);
 }
 

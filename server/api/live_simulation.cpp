@@ -109,10 +109,13 @@ std::optional<double> LiveSimulation::auto_reset_in() const {
   return std::max(0.0, std::chrono::duration<double>(left).count());
 }
 
-void LiveSimulation::apply(Command command) {
+void LiveSimulation::apply(Command command, std::string announcement) {
   auto taken = std::make_shared<std::promise<void>>();
   std::future<void> done = taken->get_future();
-  command.taken = [taken] { taken->set_value(); };
+  command.taken = [this, taken, announcement = std::move(announcement)] {
+    if (!announcement.empty()) broadcast_.send_event(announcement);
+    taken->set_value();
+  };
   director_.post(std::move(command));
   if (done.wait_for(kTakeWithin) != std::future_status::ready)
     throw std::runtime_error("the live loop did not take the command within " + std::to_string(kTakeWithin.count()) +

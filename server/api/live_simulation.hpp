@@ -45,9 +45,12 @@ class LiveSimulation {
   void post(Command command) { director_.post(std::move(command)); }
   /// post(), then waits until the loop has taken the command and status() shows it (a tick, a
   /// display period at most behind the mailbox's other commands): what a worker answering a
-  /// change calls, so that its client's next read sees the change.
+  /// change calls, so that its client's next read sees the change. `announcement`, if not empty,
+  /// is sent to every /ws client from the loop's thread in the tick that took the command: before
+  /// any step boundary the command leads to announces a gait taken (sent from the worker after
+  /// apply() returned, a loaded machine could put it after them: a stale "on its way").
   /// @throws what post() throws; std::runtime_error when the loop does not take it within kTakeWithin.
-  void apply(Command command);
+  void apply(Command command, std::string announcement = "");
   /// How long apply() waits for the loop.
   static constexpr std::chrono::seconds kTakeWithin{5};
   SimStatus status() const { return director_.status(); }
