@@ -38,8 +38,7 @@ Model mismatched(const Model& model, const ModelMismatch& mismatch) {
     link.inertia.rotational *= m.inertia_scale;
     link.inertia.com += m.com_shift;
   }
-  simulated.mass = 0.0;
-  for (const Link& link : simulated.links) simulated.mass += link.inertia.mass;
+  simulated.mass = total_mass(simulated.links);
   for (Side s : {Side::right, Side::left}) simulated.tree[static_cast<int>(s)] = support_tree(simulated, s);
   return simulated;
 }

@@ -382,12 +382,6 @@ std::string body_description(const std::string& text) {
   return first == std::string::npos ? std::string() : line.substr(first, last - first + 1);
 }
 
-double total_mass(const std::vector<Link>& links) {
-  double mass = 0.0;
-  for (const Link& link : links) mass += link.inertia.mass;
-  return mass;
-}
-
 Model assemble(const urdf::ModelInterface& urdf, const std::string& text) {
   Model model;
   LinkIndex index;
@@ -521,6 +515,12 @@ void add_floor_joints(const Model& model, Side support, SupportTree& tree, std::
 }
 
 }  // namespace
+
+double total_mass(const std::vector<Link>& links) {
+  double mass = 0.0;
+  for (const Link& link : links) mass += link.inertia.mass;
+  return mass;
+}
 
 SupportTree support_tree(const Model& model, Side support) {
   SupportTree tree;

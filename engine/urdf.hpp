@@ -20,6 +20,8 @@ namespace bopbop {
 /// @throws std::logic_error if the support-rooted trees cannot be walked after those checks passed
 ///   (an internal invariant).
 Model load_model(const std::string& urdf_path);
+/// The links' masses summed (kg): Model::mass. Throws nothing.
+double total_mass(const std::vector<Link>& links);
 /// The support-rooted tree of `model` for support foot `support` (Model::tree), from its links
 /// and joints: what the loader builds, and what a changed copy of the model rebuilds.
 /// @throws std::logic_error if the joints cannot be walked from that foot.
