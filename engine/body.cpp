@@ -59,12 +59,13 @@ std::map<std::string, Row> read_rows(const std::string& path) {
   return rows;
 }
 
-std::string column(const std::string& path, const Row& row, const std::string& name, bool number) {
+// Row `segment`'s entry in column `name`, checked to be a number when `number`.
+std::string column(const std::string& path, const Row& row, const std::string& segment, const std::string& name,
+                   bool number) {
   const auto it = row.find(name);
   if (it == row.end()) throw ModelError(path + ": no column " + name);
   if (number && !parse_number(it->second))
-    throw ModelError(path + ": row '" + row.begin()->second + "', column " + name + ": '" + it->second +
-                     "' is not a number");
+    throw ModelError(path + ": row '" + segment + "', column " + name + ": '" + it->second + "' is not a number");
   return it->second;
 }
 
@@ -75,12 +76,12 @@ WinterSegment segment(const std::string& path, const std::map<std::string, Row>&
   const Row& row = it->second;
   WinterSegment s;
   s.name = name;
-  s.endpoints = column(path, row, "endpoints_proximal/distal", false);
-  s.mass = column(path, row, "mass_fraction_of_body_mass", true);
-  s.com = column(path, row, "com_from_proximal_fraction_of_length", true);
-  s.rg = name == "pelvis" ? "" : column(path, row, "rg_about_com_fraction_of_length", true);
-  s.length = has_length ? column(path, row, "segment_length_fraction_of_height", true) : "";
-  s.notes = column(path, row, "length_definition_and_notes", false);
+  s.endpoints = column(path, row, name, "endpoints_proximal/distal", false);
+  s.mass = column(path, row, name, "mass_fraction_of_body_mass", true);
+  s.com = column(path, row, name, "com_from_proximal_fraction_of_length", true);
+  s.rg = name == "pelvis" ? "" : column(path, row, name, "rg_about_com_fraction_of_length", true);
+  s.length = has_length ? column(path, row, name, "segment_length_fraction_of_height", true) : "";
+  s.notes = column(path, row, name, "length_definition_and_notes", false);
   return s;
 }
 

@@ -198,6 +198,24 @@ TEST(Body, HipsTooWideForTheZmpToStayInTheSoleAreRefusedWithTheReason) {
   }
 }
 
+TEST(Body, ANumberInWintersTableThatIsNotOneIsRefusedNamingItsRowAndColumn) {
+  const std::string path = ::testing::TempDir() + "anthropometry_bad_number.csv";
+  std::string text = file_text(kModels + "/" + kAnthropometryFile);
+  const std::string thigh = "thigh,greater trochanter / femoral condyles,0.100,";
+  const std::size_t at = text.find(thigh);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, thigh.size(), "thigh,greater trochanter / femoral condyles,ten,");
+  std::ofstream(path) << text;
+  try {
+    load_anthropometry(path);
+    FAIL() << "read a thigh mass of 'ten'";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("row 'thigh', column mass_fraction_of_body_mass: 'ten' is not a number"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Body, WintersTableWithoutTheFootNotesIsRefusedNamingTheRow) {
   const std::string path = ::testing::TempDir() + "anthropometry_no_notes.csv";
   std::string text = file_text(kModels + "/" + kAnthropometryFile);
