@@ -55,9 +55,7 @@ BodyParameters body_flag(const Arguments& args) {
     fields[pair.substr(0, equals)] = *value;
   }
   try {
-    const BodyParameters body = body_from_json(fields);
-    validate(body);
-    return body;
+    return body_from_json(fields);
   } catch (const ParameterError& e) {
     throw UsageError("--body: " + std::string(e.what()));
   }

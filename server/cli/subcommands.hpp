@@ -43,7 +43,8 @@ extern const std::string kPeriodHelp, kLengthHelp;  // "step period, seconds (0.
 std::string ranged(const std::string& what, const Range& range);
 
 /// The body of --body ("height=1.6,mass=60": body_from_json()'s fields), the reference body
-/// without it; UsageError "--body: ..." for a list that is not KEY=NUMBER pairs or a field refused.
+/// without it; UsageError "--body: ..." for a list that is not KEY=NUMBER pairs or an unknown
+/// field. Not validated: body_urdf() checks the ranges where the body is made.
 BodyParameters body_flag(const Arguments& args);
 /// The robot of the --models folder: its bopbop.urdf, the body --body makes, or the --urdf file
 /// (one of the two at most), with the folder's human gait data. UsageError saying what is wrong.
