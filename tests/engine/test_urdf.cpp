@@ -525,7 +525,9 @@ TEST_F(UrdfErrors, MissingFileNamesThePath) {
 }
 
 TEST_F(UrdfErrors, MalformedXmlSaysWhere) {
-  text.resize(text.size() / 2);
+  // Cut at a line's end halfway: inside an attribute, TinyXML gives no line, and where half the
+  // file falls would depend on the length of its comments.
+  text.resize(text.rfind('\n', text.size() / 2) + 1);
   const std::string message = error();
   EXPECT_CONTAINS(message, path + ": malformed XML at line");
 }
