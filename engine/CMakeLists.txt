@@ -21,6 +21,8 @@ add_library(bopbop_engine STATIC
   modules.cpp
   fall.cpp
   motion_coordinator.cpp
+  sensors.cpp
+  controller_port.cpp
   world.cpp
   director.cpp
   gait_change.cpp

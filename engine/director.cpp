@@ -31,7 +31,7 @@ double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-void check_command(const Command& c) {
+void check_command(const Command& c, double motion_rate) {
   std::ostringstream out;
   switch (c.kind) {
     case Command::speed: check_range("speed", c.speed_factor, kSpeedFactor, ""); return;
@@ -57,6 +57,9 @@ void check_command(const Command& c) {
       return;
     case Command::snapshot:
       if (!c.snapshot_of) throw ParameterError("snapshot", "a snapshot needs a promise to fulfil");
+      return;
+    case Command::take_control:
+      if (c.controller) validate(c.controller_settings, motion_rate);
       return;
     default: return;
   }
@@ -111,6 +114,9 @@ struct Director::Impl {
 
   void take_mail();
   void execute(const Command& c);
+  void take_controller(const Command& c);
+  void control_instant();
+  void release_controller(const std::string& reason);
   void count_solve(const Solution& gait);
   void restart_watches();
   std::array<double, 2> run_modules();
@@ -122,6 +128,12 @@ struct Director::Impl {
   const FlatGround ground;
   Modules modules;  // the Motion Coordinator and BopBop World, with their watches
   Mailbox mailbox;
+
+  // The external controller in charge, if any, and the sensors it reads (ControllerPort).
+  std::shared_ptr<ControllerPort> controller;
+  Sensors sensors;
+  long cycles_per_instant = 1;  // motion cycles between two control instants
+  ControllerStatus controller_status;
 
   // The Drawer's watch, the simulated time it shows in display periods since the start or the
   // last reset: each tick adds the speed factor (simulated s = drawer_watch / display).
@@ -160,6 +172,7 @@ void Director::Impl::execute(const Command& c) {
       motion().restart(c.plan.back());
       count_solve(*c.plan.back());
       restart_watches();
+      sensors.restart();
       break;
     case Command::snapshot: c.snapshot_of->set_value(Snapshot{modules, drawer_watch}); break;
     case Command::pause: paused = true; break;
@@ -169,7 +182,47 @@ void Director::Impl::execute(const Command& c) {
     case Command::reset:
       motion().reset();
       restart_watches();
+      sensors.restart();
       break;
+    case Command::take_control: take_controller(c); break;
+  }
+}
+
+void Director::Impl::take_controller(const Command& c) {
+  if (!c.controller) return release_controller("the built-in control was asked to take charge back");
+  if (controller) release_controller("another controller took charge");
+  controller = c.controller;
+  sensors = Sensors(c.controller_settings.noise);
+  cycles_per_instant = std::lround(rates.motion / c.controller_settings.rate);
+  controller_status.external = true;
+  controller_status.settings = c.controller_settings;
+  controller_status.answers = controller_status.misses = 0;
+  motion().set_external(ExternalTorque{});
+}
+
+void Director::Impl::release_controller(const std::string& reason) {
+  controller.reset();
+  motion().set_external(ExternalTorque{});
+  controller_status.external = false;
+  controller_status.released = reason;
+}
+
+// Before a motion cycle: at a control instant, the readings of the state reached for the
+// external controller's answer, which holds until the next instant.
+void Director::Impl::control_instant() {
+  if (!controller || motion().fallen() || motion().cycles() % cycles_per_instant != 0) return;
+  const ControllerSettings& settings = controller_status.settings;
+  const ControllerAnswer answer = controller->exchange(sensors.read(motion()), 1.0 / settings.rate / speed);
+  switch (answer.kind) {
+    case ControllerAnswer::torques:
+      ++controller_status.answers;
+      motion().set_external(ExternalTorque{answer.command.added, settings.feedback && answer.command.feedback});
+      break;
+    case ControllerAnswer::missed:
+      ++controller_status.misses;
+      if (settings.on_miss == OnMiss::built_in) motion().set_external(ExternalTorque{});
+      break;
+    case ControllerAnswer::released: release_controller(answer.reason); break;
   }
 }
 
@@ -192,7 +245,7 @@ void Director::Impl::restart_watches() {
 std::array<double, 2> Director::Impl::run_modules() {
   const double t0 = wall_seconds();
   if (!paused) drawer_watch += speed;
-  producer.motion.cycles += modules.run_motion(drawer_watch);
+  producer.motion.cycles += modules.run_motion(drawer_watch, [this] { control_instant(); });
   const double t1 = wall_seconds();
   producer.world.cycles += modules.run_world(drawer_watch);
   return {t1 - t0, wall_seconds() - t1};
@@ -228,6 +281,8 @@ void Director::Impl::draw() {
   f.tipping = motion().fallen();
   f.speed = speed;
   f.paused = paused;
+  f.external_control = controller_status.external;
+  f.controller_misses = controller_status.misses;
 }
 
 void Director::Impl::publish() {
@@ -253,6 +308,7 @@ void Director::Impl::publish() {
   if (s.gait != motion().gait()) s.gait = motion().gait();
   s.next = motion().next_gait();
   s.plan_steps = motion().plan_steps();
+  s.controller = controller_status;
 }
 
 Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control,
@@ -262,7 +318,7 @@ Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, Dir
 Director::~Director() = default;
 
 void Director::post(Command command) {
-  check_command(command);
+  check_command(command, impl_->rates.motion);
   impl_->mailbox.post(std::move(command));
 }
 

@@ -5,6 +5,7 @@
 // Writer's commands arrive in a mailbox, urgent ones first; the Producer keeps statistics.
 // No networking here and no threads of its own: the server runs run() on a thread of its choice,
 // or a test calls tick() directly.
+#include "controller_port.hpp"
 #include "modules.hpp"
 #include "offline_stage.hpp"
 #include "solution.hpp"
@@ -48,6 +49,8 @@ struct Frame {
   bool tipping = false;                       // the walk has stopped: walk is falling or fallen
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;
+  bool external_control = false;  // an external controller is in charge
+  long controller_misses = 0;     // its missed deadlines since it took charge
 };
 
 /// A copy of the walk taken between two ticks: the modules under their watches, and the Drawer's.
@@ -63,13 +66,17 @@ struct Command {
   ///   set_gait  walk `plan` from the next step boundary, one gait a step, the last for good;
   ///   restart   back to the start, walking `plan`'s last gait (a gait given while the robot lies fallen);
   ///   snapshot  a copy of the Motion Coordinator's state, for simulating ahead (`snapshot` is fulfilled);
+  ///   take_control  `controller` takes charge with `controller_settings` (ControllerPort), or, null,
+  ///               the built-in control takes charge back;
   ///   pause, resume, reset, speed (`speed_factor`), push (`force`, `duration`).
-  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push } kind = pause;
+  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push, take_control } kind = pause;
   std::vector<std::shared_ptr<const Solution>> plan;    // set_gait, restart: solved gaits (solve off the loop)
   double speed_factor = 1.0;                            // speed: 0.1 to 4 (no unit)
   std::array<double, 3> force{};                        // push: N, world frame, on the trunk's mass centre
   double duration = 0.0;                                // push: s
   std::shared_ptr<std::promise<Snapshot>> snapshot_of;  // snapshot: fulfilled at the next tick
+  std::shared_ptr<ControllerPort> controller;           // take_control: the one taking charge, or null
+  ControllerSettings controller_settings;               // take_control: what it asked for
   /// Any kind, optional: called on the loop's thread at the end of the tick that took the
   /// command, once status() shows what it did (a REST answer is sent from it, so that the next
   /// read sees its own write). Keep it short: it runs inside the tick.
@@ -95,6 +102,14 @@ struct ProducerStats {
   long commands = 0;
 };
 
+/// Who is in charge of the torques (SimStatus::controller).
+struct ControllerStatus {
+  bool external = false;         // an external controller (else the built-in control)
+  ControllerSettings settings;   // what it asked for, while external
+  long answers = 0, misses = 0;  // since it took charge: answers applied, deadlines missed
+  std::string released;          // why the last external controller was let go ("" before any)
+};
+
 /// The walk's state, readable at any time from any thread (Director::status()).
 struct SimStatus {
   bool paused = false;
@@ -109,6 +124,7 @@ struct SimStatus {
   std::shared_ptr<const Solution> gait;  // the gait being walked
   std::shared_ptr<const Solution> next;  // the gait a planned change ends with, if one waits
   int plan_steps = 0;                    // steps until `next` is walked (0: none waits)
+  ControllerStatus controller;
 };
 
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.
@@ -135,7 +151,8 @@ class Director {
   /// @throws ParameterError naming the field, before anything is posted: "speed" outside 0.1 to
   ///   4, "force" above kMaxPushForce (N, the force's norm), "duration" not in (0, kMaxPushDuration]
   ///   s, "gait" for a set_gait or restart with no gait or one that cannot be walked (Nominal),
-  ///   "snapshot" for a snapshot with nothing to fulfil.
+  ///   "snapshot" for a snapshot with nothing to fulfil, "rate" or "noise.*" for a controller's
+  ///   settings out of range (validate(ControllerSettings)).
   /// @throws MailboxFull when the mailbox holds kMailboxCapacity commands.
   void post(Command command);
 

@@ -25,10 +25,13 @@ Modules::Modules(const Model& model, const World& world, std::shared_ptr<const S
       rates_(rates),
       motion_(model, world, std::move(gait), motion_settings(rates, control), simulated) {}
 
-long Modules::run_motion(double drawer_watch) {
+long Modules::run_motion(double drawer_watch, const std::function<void()>& before_cycle) {
   long cycles = 0;
-  for (; static_cast<double>(motion_watch_) * rates_.display < drawer_watch * rates_.motion; ++motion_watch_, ++cycles)
+  for (; static_cast<double>(motion_watch_) * rates_.display < drawer_watch * rates_.motion;
+       ++motion_watch_, ++cycles) {
+    if (before_cycle) before_cycle();
     motion_.cycle();
+  }
   return cycles;
 }
 

@@ -8,6 +8,8 @@
 #include "motion_coordinator.hpp"
 #include "world.hpp"
 
+#include <functional>
+
 namespace bopbop {
 
 /// The sampling rates of the Director's three modules (Hz), and the ranges it accepts for them.
@@ -29,8 +31,9 @@ class Modules {
   /// simulated time the Drawer shows in display periods (s × display rate). Watches compare as
   /// cycles_m / rate_m >= drawer_watch / rate_d, cross-multiplied: exact in doubles for integer
   /// rates and whole periods, so that each simulated second holds exactly `rate` cycles. Returns
-  /// the cycles run.
-  long run_motion(double drawer_watch);
+  /// the cycles run. `before_cycle`, if given, is called before each cycle (the Director's
+  /// control instants).
+  long run_motion(double drawer_watch, const std::function<void()>& before_cycle = nullptr);
   /// BopBop World's cycles likewise: the ground under both soles; a swing foot deeper in the
   /// ground than kStumbleDepth has struck it, and the walk stops there. Returns the cycles run.
   long run_world(double drawer_watch);

@@ -96,6 +96,7 @@ void MotionCoordinator::start(std::shared_ptr<const Nominal> gait) {
   push_force_.setZero();
   push_end_ = -kInfinity;
   sensing_ = BalanceSensing{};
+  external_ = ExternalTorque{};
   plan_.clear();
   walk_ = WalkState::walking;
   fall_.reset();
@@ -115,6 +116,11 @@ void MotionCoordinator::push(const Vec3& force, double duration) {
   push_force_ = force;
   push_end_ = time_ + duration;
   sample_fresh_ = false;  // the next step's first stage feels the push
+}
+
+void MotionCoordinator::set_external(const ExternalTorque& command) {
+  external_ = command;
+  sample_fresh_ = false;  // the last sample's q̈ was for the torques before
 }
 
 void MotionCoordinator::reset() { start(std::shared_ptr<const Nominal>(gait_)); }
@@ -252,10 +258,12 @@ bool MotionCoordinator::evaluate(const NominalPoint& ref, bool pushed, const Vec
   return true;
 }
 
-// The torques of settings_.control at the state of `d`.
+// The torques of settings_.control at the state of `d` (the solved ones alone when an external
+// controller has switched the feedback off), plus what the external controller adds.
 bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, const VecA& qd,
                                         const ForwardDynamicsData& d, VecA& torque, Vec2* commanded_zmp) const {
-  switch (settings_.control) {
+  const Control control = external_.feedback ? settings_.control : Control::open_loop;
+  switch (control) {
     case Control::open_loop: torque = ref.torque; break;
     case Control::tracking: {
       const double w = omega_, zeta = settings_.gains.damping;
@@ -272,7 +280,8 @@ bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, 
       break;
     }
   }
-  if (commanded_zmp && settings_.control != Control::balance) *commanded_zmp = ref.zmp;
+  if (commanded_zmp && control != Control::balance) *commanded_zmp = ref.zmp;
+  torque += external_.added;
   return true;
 }
 
@@ -306,7 +315,7 @@ void MotionCoordinator::sample() {
     end_walk(Fall::Cause::non_finite, "its motion became non-finite");
     return;
   }
-  if (settings_.control == Control::balance) {
+  if (settings_.control == Control::balance && external_.feedback) {
     // The controller reads the sole: what it sensed against what it meant is a disturbance it
     // does not model (a push). It corrects for it from this sample on, so the ZMP that counts is
     // the one of the corrected torques; the one before held for less than a motion cycle, in
@@ -411,6 +420,28 @@ Vec3 MotionCoordinator::com_world() const {
   Vec3 com = Vec3::Zero();
   for (int j = 0; j < kDof; ++j) com += tree().body[j].inertia.mass * kin.link[j].com;
   return origin_ + com / model_.mass;
+}
+
+Pose MotionCoordinator::trunk_pose() const {
+  if (topple_) {
+    std::vector<Pose> poses;
+    topple_->poses(poses);
+    return poses[model_.trunk];
+  }
+  TreeKinematics kin;
+  kinematics(kin);
+  return world_pose(kin, support_, model_.trunk);
+}
+
+Vec3 MotionCoordinator::trunk_angular_velocity() const {
+  if (fallen()) return Vec3::Zero();
+  const SupportTree& tr = tree();
+  VecN qt, qdt;
+  tree_vectors(tr, q_, qd_, floor_, qt, qdt);
+  TreeKinematics kin;
+  link_frames(tr, qt, kin);
+  link_accelerations(tr, qdt, VecN::Zero(), kin);
+  return kin.link[tr.dof_of[waist_roll]].omega;  // the trunk is the body on the waist's roll joint
 }
 
 SoleCorners MotionCoordinator::sole_corners(Side foot) const {

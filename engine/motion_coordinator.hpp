@@ -49,6 +49,14 @@ struct OnlineSettings {
   static constexpr Range kRate{200.0, 20000.0};  // Hz, accepted rates
 };
 
+/// What an external controller adds (engine/sensors.hpp gives it what it reads): torques on top of
+/// the solved ones, held until the next change (zero-order hold), with or without the built-in
+/// feedback of OnlineSettings::control.
+struct ExternalTorque {
+  VecA added = VecA::Zero();  // N m, actuated order
+  bool feedback = true;       // false: P = P_ff + added, the built-in feedback off
+};
+
 /// Whether the robot walks, is falling (Topple, fall.hpp), or lies where it fell.
 enum class WalkState { walking, falling, fallen };
 /// "walking", "falling", "fallen".
@@ -102,6 +110,10 @@ class MotionCoordinator {
   /// Back to the start, at the origin, time 0, walking `gait` from its solved initial state.
   /// @throws ParameterError naming "gait" for a gait Nominal refuses (nothing changes then).
   void restart(std::shared_ptr<const Solution> gait);
+  /// From the next motion cycle on, the torques are the control's plus `command`'s (held until
+  /// the next call; the default ExternalTorque is the built-in control alone). Throws nothing.
+  void set_external(const ExternalTorque& command);
+  const ExternalTorque& external() const { return external_; }
   /// The walk ends (BopBop World: a stumble) for `cause`, `what` saying it in words; no-op after a fall.
   void stop(Fall::Cause cause, const std::string& what);
 
@@ -163,6 +175,11 @@ class MotionCoordinator {
   /// World pose (m) of every Model link, in Model::links order (out resized once); falling, as
   /// the robot turns over the edge.
   void world_poses(std::vector<Pose>& out) const;
+  /// The trunk link's world pose (m), falling as it turns over the edge.
+  Pose trunk_pose() const;
+  /// The trunk's angular velocity, world frame (rad/s): sum of e_j q̇_j from the held foot up
+  /// (kinematics.hpp's stage 3); zero once the walk has stopped.
+  Vec3 trunk_angular_velocity() const;
   /// The four bottom corners of foot `foot`'s sole, world frame (m).
   SoleCorners sole_corners(Side foot) const;
   /// The link poses at the last step boundary (time -1 before the first).
@@ -223,6 +240,7 @@ class MotionCoordinator {
   Blend blend_;
   Vec3 push_force_ = Vec3::Zero();
   double push_end_ = -std::numeric_limits<double>::infinity();
+  ExternalTorque external_;
   BalanceSensing sensing_;  // the balance controller's ZMP correction, from the last sample
   WalkState walk_ = WalkState::walking;
   std::optional<Fall> fall_;
