@@ -57,6 +57,8 @@ class ControllerPort {
   /// The answer to `readings`. Lock-step: when it comes; real time: within `budget` (s of wall time,
   /// one control period over the speed factor) or a miss. The Director's loop waits in here.
   virtual ControllerAnswer exchange(const SensorReadings& readings, double budget) = 0;
+  /// The walk has stopped (`reason`, Fall::message): no readings come until a reset or a restart.
+  virtual void fell(const std::string& reason) = 0;
 };
 
 }  // namespace bopbop

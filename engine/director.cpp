@@ -133,6 +133,7 @@ struct Director::Impl {
   std::shared_ptr<ControllerPort> controller;
   Sensors sensors;
   long cycles_per_instant = 1;  // motion cycles between two control instants
+  bool fall_told = false;       // the controller knows the walk has stopped
   ControllerStatus controller_status;
 
   // The Drawer's watch, the simulated time it shows in display periods since the start or the
@@ -210,7 +211,14 @@ void Director::Impl::release_controller(const std::string& reason) {
 // Before a motion cycle: at a control instant, the readings of the state reached for the
 // external controller's answer, which holds until the next instant.
 void Director::Impl::control_instant() {
-  if (!controller || motion().fallen() || motion().cycles() % cycles_per_instant != 0) return;
+  if (!controller) return;
+  if (motion().fallen()) {
+    if (!fall_told) controller->fell(motion().reason());
+    fall_told = true;
+    return;
+  }
+  fall_told = false;
+  if (motion().cycles() % cycles_per_instant != 0) return;
   const ControllerSettings& settings = controller_status.settings;
   const ControllerAnswer answer = controller->exchange(sensors.read(motion()), 1.0 / settings.rate / speed);
   switch (answer.kind) {

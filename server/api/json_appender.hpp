@@ -59,21 +59,21 @@ class JsonAppender {
   }
   JsonAppender& boolean(bool v) { return raw(v ? "true" : "false"); }
   template <std::size_t N>
-  JsonAppender& array(const std::array<double, N>& values) {
+  JsonAppender& array(const std::array<double, N>& values, int digits = 6) {
     out_ += '[';
     for (std::size_t i = 0; i < N; ++i) {
       if (i) out_ += ',';
-      number(values[i]);
+      number(values[i], digits);
     }
     out_ += ']';
     return *this;
   }
   // {"name":value, ...} with the keys already quoted and followed by ':'.
-  JsonAppender& by_name(const std::vector<std::string>& keys, const JointValues& values) {
+  JsonAppender& by_name(const std::vector<std::string>& keys, const JointValues& values, int digits = 6) {
     out_ += '{';
     for (std::size_t i = 0; i < keys.size(); ++i) {
       if (i) out_ += ',';
-      raw(keys[i]).number(values[i]);
+      raw(keys[i]).number(values[i], digits);
     }
     out_ += '}';
     return *this;

@@ -15,6 +15,19 @@ namespace {
 
 using nlohmann::json;
 
+// Who is in charge of the torques: the built-in control, or an external controller and its terms.
+json controller_json(const ControllerStatus& c) {
+  json out{{"in_charge", c.external ? "external" : "built-in"}, {"released", c.released}};
+  if (!c.external) return out;
+  out["rate"] = c.settings.rate;
+  out["timing"] = c.settings.timing == ControllerTiming::lock_step ? "lock-step" : "real-time";
+  out["on_miss"] = c.settings.on_miss == OnMiss::hold ? "hold" : "built-in";
+  out["feedback"] = c.settings.feedback;
+  out["answers"] = c.answers;
+  out["misses"] = c.misses;
+  return out;
+}
+
 json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
   return {{"state", s.paused ? "paused" : "running"},
           {"paused", s.paused},
@@ -28,7 +41,8 @@ json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
           {"fall", s.fall ? fall_json(*s.fall) : json(nullptr)},
           {"auto_reset_in", auto_reset_in ? json(*auto_reset_in) : json(nullptr)},
           {"gait_pending", s.next != nullptr},
-          {"pending_steps", s.plan_steps}};
+          {"pending_steps", s.plan_steps},
+          {"controller", controller_json(s.controller)}};
 }
 
 // Posts `commands` and answers 200 once the loop has taken every one of them (at its next display

@@ -3,6 +3,7 @@
 // runs the I/O threads until SIGINT or SIGTERM.
 #include "subcommands.hpp"
 
+#include "api/controller_endpoint.hpp"
 #include "api/foxglove_server.hpp"
 #include "api/frame_json.hpp"
 #include "api/model_resource.hpp"
@@ -116,11 +117,14 @@ struct Server {
                 ""},
         router(context),
         foxglove(context, access, streams, foxglove_counters, robot.urdf),
+        controller(context, access, streams, controller_counters),
         site(access, web,
              [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); },
-             {"/ws", "/foxglove"}),
+             {"/ws", "/foxglove", "/controller"}),
         shared{site,
-               {{"/ws", {}, broadcast}, {"/foxglove", FoxgloveServer::subprotocols(), foxglove}},
+               {{"/ws", {}, broadcast},
+                {"/foxglove", FoxgloveServer::subprotocols(), foxglove},
+                {"/controller", {}, controller}},
                transport_limits,
                access,
                streams},
@@ -133,6 +137,7 @@ struct Server {
   // Whatever still produces messages or answers stops before the loops it posts to go; the
   // streams' loop goes before the services its sessions leave.
   ~Server() {
+    controller.release_all("the server is stopping");
     live.stop();
     sweeps.stop_all();
     optimizations.stop_all();
@@ -152,7 +157,7 @@ struct Server {
   Robot robot;
   StreamLoop streams;  // the WebSocket sessions' thread
   Broadcast broadcast;
-  StreamCounters foxglove_counters;
+  StreamCounters foxglove_counters, controller_counters;
   LiveSimulation live;
   SweepJobs sweeps;
   OptimizationJobs optimizations;
@@ -166,6 +171,7 @@ struct Server {
   ApiContext context;
   Router router;
   FoxgloveServer foxglove;
+  ControllerEndpoint controller;
   Site site;
   SessionShared shared;
   net::io_context ioc;
@@ -179,6 +185,7 @@ void stop_on_signal(Server& server, net::signal_set& signals, net::steady_timer&
     if (ec) return;
     std::cerr << "bopbop serve: " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << ", stopping\n";
     listener->stop();
+    server.controller.release_all("the server is stopping");
     server.live.stop();
     server.sweeps.stop_all();
     server.optimizations.stop_all();

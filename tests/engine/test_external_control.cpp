@@ -32,7 +32,9 @@ class FunctionPort : public ControllerPort {
     budgets.push_back(budget);
     return law_(readings);
   }
+  void fell(const std::string& reason) override { falls.push_back(reason); }
   std::vector<SensorReadings> sent;
+  std::vector<std::string> falls;
   std::vector<double> budgets;
 
  private:
@@ -134,9 +136,12 @@ TEST(ExternalControl, AControllerWithTheFeedbackOffWalksWhereTheSolvedTorquesAlo
   Director open_loop(robot(), gait_at_motion_rate());
   ControllerSettings settings;
   settings.feedback = false;
-  open_loop.post(take_control(
-      std::make_shared<FunctionPort>([](const SensorReadings&) { return torques(VecA::Zero(), false); }), settings));
+  auto port = std::make_shared<FunctionPort>([](const SensorReadings&) { return torques(VecA::Zero(), false); });
+  open_loop.post(take_control(port, settings));
   EXPECT_TRUE(walk_for(open_loop, 6.0).tipping);  // so the controller's torques are what keeps it up
+  for (int tick = 0; tick < 30; ++tick) open_loop.tick();
+  ASSERT_EQ(port->falls.size(), 1u);  // told once
+  EXPECT_EQ(port->falls[0], open_loop.status().tipping_reason);
 }
 
 TEST(ExternalControl, AReleasedControllerGivesTheTorquesBackToTheBuiltInControl) {

@@ -1,0 +1,306 @@
+#include "controller_endpoint.hpp"
+
+#include "json_appender.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <condition_variable>
+#include <optional>
+
+namespace bopbop::api {
+
+using nlohmann::json;
+
+namespace {
+
+std::shared_ptr<const std::string> shared(std::string text) {
+  return std::make_shared<const std::string>(std::move(text));
+}
+
+JointValues values_of(const VecA& v) {
+  JointValues out{};
+  for (int j = 0; j < kActuated; ++j) out[j] = v[j];
+  return out;
+}
+
+const char* timing_name(ControllerTiming t) { return t == ControllerTiming::lock_step ? "lock-step" : "real-time"; }
+const char* on_miss_name(OnMiss m) { return m == OnMiss::hold ? "hold" : "built-in"; }
+
+// A number field of an object, if present; ParameterError naming it when it is not a number.
+void number_field(const json& object, const char* key, const std::string& field, double& out) {
+  if (!object.contains(key)) return;
+  if (!object[key].is_number()) throw ParameterError(field, field + " must be a number");
+  out = object[key].get<double>();
+}
+
+// One of two names; ParameterError naming the field otherwise.
+template <typename T>
+void choice_field(const json& object, const char* key, const char* a, T a_value, const char* b, T b_value, T& out) {
+  if (!object.contains(key)) return;
+  const json& v = object[key];
+  if (v == a) out = a_value;
+  else if (v == b) out = b_value;
+  else throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
+}
+
+SensorNoise noise_of(const json& noise) {
+  SensorNoise n;
+  if (!noise.is_object()) throw ParameterError("noise", "noise must be an object of the sensors' noise");
+  for (const auto& [key, value] : noise.items())
+    if (key != "encoder_angle" && key != "encoder_rate" && key != "encoder_resolution" && key != "cop" &&
+        key != "normal_force" && key != "imu_angle" && key != "imu_rate" && key != "imu_rate_bias" && key != "seed")
+      throw ParameterError("noise." + key, "noise." + key + " is not a sensor's noise (docs/api.md)");
+  number_field(noise, "encoder_angle", "noise.encoder_angle", n.encoder_angle);
+  number_field(noise, "encoder_rate", "noise.encoder_rate", n.encoder_rate);
+  number_field(noise, "encoder_resolution", "noise.encoder_resolution", n.encoder_resolution);
+  number_field(noise, "cop", "noise.cop", n.cop);
+  number_field(noise, "normal_force", "noise.normal_force", n.normal_force);
+  number_field(noise, "imu_angle", "noise.imu_angle", n.imu_angle);
+  number_field(noise, "imu_rate", "noise.imu_rate", n.imu_rate);
+  if (noise.contains("imu_rate_bias")) {
+    const json& b = noise["imu_rate_bias"];
+    if (!b.is_array() || b.size() != 3 || !b[0].is_number() || !b[1].is_number() || !b[2].is_number())
+      throw ParameterError("noise.imu_rate_bias", "noise.imu_rate_bias must be [x, y, z] in rad/s");
+    n.imu_rate_bias = Vec3(b[0].get<double>(), b[1].get<double>(), b[2].get<double>());
+  }
+  if (noise.contains("seed")) {
+    if (!noise["seed"].is_number_unsigned())
+      throw ParameterError("noise.seed", "noise.seed must be a whole number from 0 to 2^64 - 1");
+    n.seed = noise["seed"].get<std::uint64_t>();
+  }
+  return n;
+}
+
+// The hello's settings (docs/api.md); the Director checks their ranges when it is posted.
+ControllerSettings settings_of(const json& hello) {
+  ControllerSettings s;
+  number_field(hello, "rate", "rate", s.rate);
+  choice_field(hello, "timing", "lock-step", ControllerTiming::lock_step, "real-time", ControllerTiming::real_time,
+               s.timing);
+  choice_field(hello, "on_miss", "hold", OnMiss::hold, "built-in", OnMiss::built_in, s.on_miss);
+  if (hello.contains("feedback")) {
+    if (!hello["feedback"].is_boolean()) throw ParameterError("feedback", "feedback must be true or false");
+    s.feedback = hello["feedback"].get<bool>();
+  }
+  if (hello.contains("noise")) s.noise = noise_of(hello["noise"]);
+  return s;
+}
+
+json noise_json(const SensorNoise& n) {
+  return {{"encoder_angle", n.encoder_angle}, {"encoder_rate", n.encoder_rate},
+          {"encoder_resolution", n.encoder_resolution}, {"cop", n.cop},
+          {"normal_force", n.normal_force}, {"imu_angle", n.imu_angle},
+          {"imu_rate", n.imu_rate}, {"imu_rate_bias", {n.imu_rate_bias.x(), n.imu_rate_bias.y(), n.imu_rate_bias.z()}},
+          {"seed", n.seed}};
+}
+
+}  // namespace
+
+/// The Director's side of the client in charge: exchange() runs on the Director's thread and
+/// waits for deliver() or release(), which come from the streams' thread (or release_all's).
+class ControllerLink : public ControllerPort {
+ public:
+  using Send = std::function<void(std::string)>;
+  ControllerLink(const Model& model, ControllerSettings settings, Send send)
+      : settings_(std::move(settings)), send_(std::move(send)) {
+    for (const Joint& joint : model.joints) joint_keys_.push_back(quoted_key(joint.name));
+  }
+
+  ControllerAnswer exchange(const SensorReadings& readings, double budget) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (gone_) return {ControllerAnswer::released, {}, *gone_};
+    awaiting_ = ++sequence_;
+    answer_.reset();
+    lock.unlock();
+    send_(readings_json(readings, awaiting_));
+    lock.lock();
+    const bool lock_step = settings_.timing == ControllerTiming::lock_step;
+    const auto wait = lock_step ? std::chrono::duration<double>(ControllerEndpoint::kLockStepTimeout)
+                                : std::chrono::duration<double>(budget);
+    const bool answered = cv_.wait_for(lock, wait, [this] { return answer_ || gone_; });
+    if (gone_) return {ControllerAnswer::released, {}, *gone_};
+    if (answered) return {ControllerAnswer::torques, ExternalTorque{*answer_, true}, ""};
+    if (!lock_step) return {ControllerAnswer::missed, {}, ""};
+    gone_ = "the controller did not answer within " + std::to_string(ControllerEndpoint::kLockStepTimeout.count()) +
+            " s in lock-step";
+    return {ControllerAnswer::released, {}, *gone_};
+  }
+
+  void fell(const std::string& reason) override {
+    send_(json{{"type", "fell"}, {"reason", reason}}.dump());
+  }
+
+  /// The answer to readings `sequence`; an answer to earlier readings (late) is dropped.
+  void deliver(long sequence, const VecA& torque) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (sequence != awaiting_ || answer_) return;
+    answer_ = torque;
+    cv_.notify_all();
+  }
+
+  /// The client is gone or refused: the next exchange (or the one waiting) releases it.
+  void release(const std::string& reason) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!gone_) gone_ = reason;
+    cv_.notify_all();
+  }
+
+  const ControllerSettings& settings() const { return settings_; }
+
+ private:
+  // Every number with 12 significant digits: a controller differentiates some of them.
+  std::string readings_json(const SensorReadings& r, long sequence) const {
+    constexpr int d = 12;
+    std::string out;
+    out.reserve(1536);
+    JsonAppender j(out);
+    j.raw("{\"type\":\"readings\",\"seq\":").integer(sequence);
+    j.raw(",\"time\":").number(r.time, 9).raw(",\"step\":").integer(r.step);
+    j.raw(",\"support_foot\":\"").raw(side_name(r.support)).raw("\"");
+    j.raw(",\"q\":").by_name(joint_keys_, values_of(r.q), d);
+    j.raw(",\"qd\":").by_name(joint_keys_, values_of(r.qd), d);
+    j.raw(",\"sole\":{\"cop\":").array(std::array<double, 2>{r.cop.x(), r.cop.y()}, d);
+    j.raw(",\"normal_force\":").number(r.normal_force, d).raw("}");
+    const Eigen::Quaterniond& o = r.trunk_orientation;
+    j.raw(",\"imu\":{\"orientation\":").array(std::array<double, 4>{o.w(), o.x(), o.y(), o.z()}, d);
+    j.raw(",\"rate\":").array(std::array<double, 3>{r.trunk_rate.x(), r.trunk_rate.y(), r.trunk_rate.z()}, d);
+    j.raw("},\"reference\":{\"q\":").by_name(joint_keys_, values_of(r.reference_q), d);
+    j.raw(",\"qd\":").by_name(joint_keys_, values_of(r.reference_qd), d);
+    j.raw(",\"torque\":").by_name(joint_keys_, values_of(r.feed_forward), d).raw("}}");
+    return out;
+  }
+
+  const ControllerSettings settings_;
+  const Send send_;
+  std::vector<std::string> joint_keys_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  long sequence_ = 0, awaiting_ = 0;
+  std::optional<VecA> answer_;
+  std::optional<std::string> gone_;
+};
+
+ControllerEndpoint::ControllerEndpoint(ApiContext& context, const http::AccessPolicy& access, http::StreamLoop& loop,
+                                       http::StreamCounters& counters)
+    : context_(context), access_(access), loop_(loop), counters_(counters) {}
+
+ControllerEndpoint::~ControllerEndpoint() = default;
+
+void ControllerEndpoint::release_all(const std::string& reason) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (link_) link_->release(reason);
+}
+
+void ControllerEndpoint::open(http::StreamClient& client) {
+  const http::ClientHandshake& handshake = client.handshake();
+  if (!http::authorized(access_, http::websocket_credential(handshake.authorization, handshake.query)))
+    return refuse(client, "token",
+                  "taking charge needs the server's access token: connect to /controller?token=TOKEN (or send "
+                  "Authorization: Bearer TOKEN)");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (in_charge_) {
+    client.send({shared(json{{"type", "refused"}, {"field", ""}, {"reason", "another controller is in charge"}}.dump())});
+    return;
+  }
+  in_charge_ = &client;
+}
+
+void ControllerEndpoint::receive(http::StreamClient& client, std::string_view message, bool binary) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (in_charge_ != &client) {
+      client.send({shared(json{{"type", "refused"}, {"field", ""}, {"reason", "this client is not in charge"}}.dump())});
+      return;
+    }
+  }
+  const json parsed = binary ? json() : json::parse(message.begin(), message.end(), nullptr, false);
+  if (binary || parsed.is_discarded() || !parsed.is_object() || !parsed.contains("type"))
+    return refuse(client, "", "a controller's message is one JSON object with a \"type\" (hello or torques)");
+  if (!link_) {
+    if (parsed["type"] != "hello") return refuse(client, "type", "the first message must be a hello");
+    return hello(client, parsed);
+  }
+  if (parsed["type"] != "torques") return refuse(client, "type", "after the hello, a controller sends torques");
+  if (!parsed.contains("seq") || !parsed["seq"].is_number_integer())
+    return refuse(client, "seq", "torques need the seq of the readings they answer");
+  const json& torque = parsed.contains("torque") ? parsed["torque"] : json::object();
+  if (!torque.is_object()) return refuse(client, "torque", "torque must be an object of joint names to N m");
+  VecA added = VecA::Zero();
+  for (const auto& [name, value] : torque.items()) {
+    int joint = -1;
+    for (int j = 0; j < kActuated; ++j)
+      if (context_.robot.model.joints[j].name == name) joint = j;
+    if (joint < 0) return refuse(client, "torque." + name, "no joint " + name + " (the eight are in the welcome)");
+    if (!value.is_number() || !std::isfinite(value.get<double>()) ||
+        std::abs(value.get<double>()) > kMaxControllerTorque)
+      return refuse(client, "torque." + name,
+                    "torque." + name + " must be a number from -" + std::to_string(int(kMaxControllerTorque)) +
+                        " to " + std::to_string(int(kMaxControllerTorque)) + " N m, got " + value.dump());
+    added[joint] = value.get<double>();
+  }
+  link_->deliver(parsed["seq"].get<long>(), added);
+}
+
+void ControllerEndpoint::hello(http::StreamClient& client, const json& message) {
+  ControllerSettings settings;
+  try {
+    settings = settings_of(message);
+  } catch (const ParameterError& e) {
+    return refuse(client, e.field(), e.what());
+  }
+  auto link = std::make_shared<ControllerLink>(context_.robot.model, settings, [this, c = &client](std::string text) {
+    loop_.post([this, c, text = shared(std::move(text))] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (in_charge_ == c) c->send({text});
+    });
+  });
+  Command take;
+  take.kind = Command::take_control;
+  take.controller = link;
+  take.controller_settings = settings;
+  try {
+    context_.live.post(std::move(take));
+  } catch (const ParameterError& e) {
+    return refuse(client, e.field(), e.what());
+  } catch (const std::exception& e) {
+    return refuse(client, "", e.what());
+  }
+  json joints = json::array();
+  for (const Joint& joint : context_.robot.model.joints) joints.push_back(joint.name);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    link_ = link;
+  }
+  client.send({shared(json{{"type", "welcome"},
+                           {"rate", settings.rate},
+                           {"timing", timing_name(settings.timing)},
+                           {"on_miss", on_miss_name(settings.on_miss)},
+                           {"feedback", settings.feedback},
+                           {"noise", noise_json(settings.noise)},
+                           {"motion_rate", context_.live.rates().motion},
+                           {"torque_limit", kMaxControllerTorque},
+                           {"joints", joints}}
+                          .dump())});
+}
+
+// The client loses its place (the built-in control takes charge again) and is told why; it may
+// close, or stay and be ignored. Streams' thread.
+void ControllerEndpoint::refuse(http::StreamClient& client, const std::string& field, const std::string& reason) {
+  client.send({shared(json{{"type", "refused"}, {"field", field}, {"reason", reason}}.dump())});
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (in_charge_ != &client) return;
+  if (link_) link_->release("the controller was refused: " + reason);
+  link_.reset();
+  in_charge_ = nullptr;
+}
+
+void ControllerEndpoint::leave(http::StreamClient& client) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (in_charge_ != &client) return;
+  if (link_) link_->release("the controller disconnected");
+  link_.reset();
+  in_charge_ = nullptr;
+}
+
+}  // namespace bopbop::api
