@@ -106,7 +106,7 @@ struct ProducerStats {
 struct ControllerStatus {
   bool external = false;         // an external controller (else the built-in control)
   ControllerSettings settings;   // what it asked for, while external
-  long answers = 0, misses = 0;  // since it took charge: answers applied, deadlines missed
+  long answers = 0, misses = 0;  // the one in charge's (else the last one's): answers applied, deadlines missed
   std::string released;          // why the last external controller was let go ("" before any)
 };
 

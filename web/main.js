@@ -92,7 +92,7 @@ async function fetchStartup() {
 // The HUD over the 3D view; it writes text only when the text changes.
 class Hud {
   constructor() {
-    this.fields = { time: $('hud-time'), step: $('hud-step'), support: $('hud-support'), speed: $('hud-speed') };
+    this.fields = { time: $('hud-time'), step: $('hud-step'), support: $('hud-support'), speed: $('hud-speed'), control: $('hud-control') };
     this.shown = {};
   }
 
@@ -105,6 +105,9 @@ class Hud {
     this.set('step', String(frame.step));
     this.set('support', frame.support_foot);
     this.set('speed', String(frame.speed));
+    // Who is in charge of the torques: an external controller shows its missed deadlines.
+    const misses = frame.controller_misses === 1 ? '1 miss' : `${frame.controller_misses} misses`;
+    this.set('control', frame.controller === 'external' ? `external, ${misses}` : 'built-in');
   }
 }
 

@@ -39,9 +39,12 @@ template <typename T>
 void choice_field(const json& object, const char* key, const char* a, T a_value, const char* b, T b_value, T& out) {
   if (!object.contains(key)) return;
   const json& v = object[key];
-  if (v == a) out = a_value;
-  else if (v == b) out = b_value;
-  else throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
+  if (v == a)
+    out = a_value;
+  else if (v == b)
+    out = b_value;
+  else
+    throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
 }
 
 SensorNoise noise_of(const json& noise) {
@@ -88,10 +91,14 @@ ControllerSettings settings_of(const json& hello) {
 }
 
 json noise_json(const SensorNoise& n) {
-  return {{"encoder_angle", n.encoder_angle}, {"encoder_rate", n.encoder_rate},
-          {"encoder_resolution", n.encoder_resolution}, {"cop", n.cop},
-          {"normal_force", n.normal_force}, {"imu_angle", n.imu_angle},
-          {"imu_rate", n.imu_rate}, {"imu_rate_bias", {n.imu_rate_bias.x(), n.imu_rate_bias.y(), n.imu_rate_bias.z()}},
+  return {{"encoder_angle", n.encoder_angle},
+          {"encoder_rate", n.encoder_rate},
+          {"encoder_resolution", n.encoder_resolution},
+          {"cop", n.cop},
+          {"normal_force", n.normal_force},
+          {"imu_angle", n.imu_angle},
+          {"imu_rate", n.imu_rate},
+          {"imu_rate_bias", {n.imu_rate_bias.x(), n.imu_rate_bias.y(), n.imu_rate_bias.z()}},
           {"seed", n.seed}};
 }
 
@@ -127,9 +134,7 @@ class ControllerLink : public ControllerPort {
     return {ControllerAnswer::released, {}, *gone_};
   }
 
-  void fell(const std::string& reason) override {
-    send_(json{{"type", "fell"}, {"reason", reason}}.dump());
-  }
+  void fell(const std::string& reason) override { send_(json{{"type", "fell"}, {"reason", reason}}.dump()); }
 
   /// The answer to readings `sequence`; an answer to earlier readings (late) is dropped.
   void deliver(long sequence, const VecA& torque) {
@@ -200,7 +205,8 @@ void ControllerEndpoint::open(http::StreamClient& client) {
                   "Authorization: Bearer TOKEN)");
   std::lock_guard<std::mutex> lock(mutex_);
   if (in_charge_) {
-    client.send({shared(json{{"type", "refused"}, {"field", ""}, {"reason", "another controller is in charge"}}.dump())});
+    client.send(
+        {shared(json{{"type", "refused"}, {"field", ""}, {"reason", "another controller is in charge"}}.dump())});
     return;
   }
   in_charge_ = &client;
@@ -210,7 +216,8 @@ void ControllerEndpoint::receive(http::StreamClient& client, std::string_view me
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (in_charge_ != &client) {
-      client.send({shared(json{{"type", "refused"}, {"field", ""}, {"reason", "this client is not in charge"}}.dump())});
+      client.send(
+          {shared(json{{"type", "refused"}, {"field", ""}, {"reason", "this client is not in charge"}}.dump())});
       return;
     }
   }
@@ -235,8 +242,8 @@ void ControllerEndpoint::receive(http::StreamClient& client, std::string_view me
     if (!value.is_number() || !std::isfinite(value.get<double>()) ||
         std::abs(value.get<double>()) > kMaxControllerTorque)
       return refuse(client, "torque." + name,
-                    "torque." + name + " must be a number from -" + std::to_string(int(kMaxControllerTorque)) +
-                        " to " + std::to_string(int(kMaxControllerTorque)) + " N m, got " + value.dump());
+                    "torque." + name + " must be a number from -" + std::to_string(int(kMaxControllerTorque)) + " to " +
+                        std::to_string(int(kMaxControllerTorque)) + " N m, got " + value.dump());
     added[joint] = value.get<double>();
   }
   link_->deliver(parsed["seq"].get<long>(), added);
@@ -272,16 +279,16 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
     std::lock_guard<std::mutex> lock(mutex_);
     link_ = link;
   }
-  client.send({shared(json{{"type", "welcome"},
-                           {"rate", settings.rate},
-                           {"timing", timing_name(settings.timing)},
-                           {"on_miss", on_miss_name(settings.on_miss)},
-                           {"feedback", settings.feedback},
-                           {"noise", noise_json(settings.noise)},
-                           {"motion_rate", context_.live.rates().motion},
-                           {"torque_limit", kMaxControllerTorque},
-                           {"joints", joints}}
-                          .dump())});
+  client.send({shared(json{
+      {"type", "welcome"},
+      {"rate", settings.rate},
+      {"timing", timing_name(settings.timing)},
+      {"on_miss", on_miss_name(settings.on_miss)},
+      {"feedback", settings.feedback},
+      {"noise", noise_json(settings.noise)},
+      {"motion_rate", context_.live.rates().motion},
+      {"torque_limit", kMaxControllerTorque},
+      {"joints", joints}}.dump())});
 }
 
 // The client loses its place (the built-in control takes charge again) and is told why; it may

@@ -52,7 +52,7 @@ class ControllerEndpoint : public http::StreamService {
   const http::AccessPolicy& access_;
   http::StreamLoop& loop_;
   http::StreamCounters& counters_;
-  std::mutex mutex_;                     // guards the two below (release_all comes from any thread)
+  std::mutex mutex_;                         // guards the two below (release_all comes from any thread)
   http::StreamClient* in_charge_ = nullptr;  // the client holding the one place, hello'd or not yet
   std::shared_ptr<ControllerLink> link_;     // its link once its hello was taken
 };

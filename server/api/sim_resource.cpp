@@ -17,14 +17,15 @@ using nlohmann::json;
 
 // Who is in charge of the torques: the built-in control, or an external controller and its terms.
 json controller_json(const ControllerStatus& c) {
-  json out{{"in_charge", c.external ? "external" : "built-in"}, {"released", c.released}};
+  json out{{"in_charge", c.external ? "external" : "built-in"},
+           {"released", c.released},
+           {"answers", c.answers},  // the one in charge's, else the last one's
+           {"misses", c.misses}};
   if (!c.external) return out;
   out["rate"] = c.settings.rate;
   out["timing"] = c.settings.timing == ControllerTiming::lock_step ? "lock-step" : "real-time";
   out["on_miss"] = c.settings.on_miss == OnMiss::hold ? "hold" : "built-in";
   out["feedback"] = c.settings.feedback;
-  out["answers"] = c.answers;
-  out["misses"] = c.misses;
   return out;
 }
 

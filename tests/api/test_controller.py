@@ -108,7 +108,8 @@ class ExternalController(ServerTestCase):
     def test_bad_answers_are_refused_with_the_reason_and_the_built_in_control_takes_over(self):
         cases = [("not json", "", "JSON object"),
                  ('{"type": "torques", "seq": %d, "torque": {"waist_pitch": NaN}}', "", "JSON object"),
-                 ('{"type": "torques", "seq": %d, "torque": {"waist_pitch": 1e4}}', "torque.waist_pitch", "-500 to 500"),
+                 ('{"type": "torques", "seq": %d, "torque": {"waist_pitch": 1e4}}', "torque.waist_pitch",
+                  "-500 to 500"),
                  ('{"type": "torques", "seq": %d, "torque": {"neck": 1}}', "torque.neck", "no joint neck"),
                  ('{"type": "torques", "torque": {}}', "seq", "seq"),
                  ('{"type": "hello"}', "type", "torques")]

@@ -191,7 +191,7 @@ TEST(ExternalControl, TheSameSeedGivesTheSameRunAndAResetRepeatsIt) {
   settings.noise.encoder_rate = 0.01;
   settings.noise.imu_rate = 0.01;
   settings.noise.seed = 7;
-  const auto run = [&](Director& director, std::shared_ptr<FunctionPort> port) {
+  const auto run = [&](Director& director, const std::shared_ptr<FunctionPort>& port) {
     director.post(take_control(port, settings));
     walk_for(director, 1.5);
     return port->sent;

@@ -4,6 +4,7 @@
 // rather than rely on the tests before it, so any one of them can run alone
 // (node --test --test-name-pattern=...). Waits are on conditions, never on fixed delays.
 import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
 import { copyFileSync, existsSync, readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { after, before, describe, test } from 'node:test';
@@ -794,5 +795,18 @@ describe('BopBop in the browser', () => {
     const t0 = await hudTime();
     await until(async () => (await hudTime()) > t0, { message: 'frames to flow again' });
     assert.equal(await page.locator('[data-camera="side"]').getAttribute('aria-pressed'), 'true');
+  });
+  test('the HUD shows an external controller in charge while examples/controller.py drives, then the built-in control', async () => {
+    await live();
+    assert.equal(await text('#hud-control'), 'built-in');
+    const url = server.url.replace(/^http/, 'ws') + 'controller';
+    const controller = spawn('/usr/bin/python3', [path.join(root, 'examples', 'controller.py'), '--url', url,
+      '--timing', 'real-time', '--seconds', '3'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const exited = new Promise((resolve) => controller.on('exit', resolve));
+    await until(async () => (await text('#hud-control')).startsWith('external, '),
+      { message: 'the HUD to show the external controller' });
+    assert.equal(await exited, 0);
+    await until(async () => (await text('#hud-control')) === 'built-in', { message: 'the built-in control back' });
+    assert.equal((await api(server, 'GET', '/api/sim')).body.controller.released, 'the controller disconnected');
   });
 });
