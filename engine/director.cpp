@@ -117,6 +117,7 @@ struct Director::Impl {
   void take_controller(const Command& c);
   void control_instant();
   void release_controller(const std::string& reason);
+  void take_mismatch(const Command& c);
   void count_solve(const Solution& gait);
   void restart_watches();
   std::array<double, 2> run_modules();
@@ -134,6 +135,11 @@ struct Director::Impl {
   Sensors sensors;
   long cycles_per_instant = 1;  // motion cycles between two control instants
   bool fall_told = false;       // the controller knows the walk has stopped
+
+  // The mismatched robot simulated (Command::mismatch), and the one a fall in progress turns,
+  // which must live until the fall is over (the next reset or restart).
+  std::shared_ptr<const Model> simulated, toppling;
+  std::shared_ptr<const ModelMismatch> mismatch;
   ControllerStatus controller_status;
 
   // The Drawer's watch, the simulated time it shows in display periods since the start or the
@@ -174,8 +180,9 @@ void Director::Impl::execute(const Command& c) {
       count_solve(*c.plan.back());
       restart_watches();
       sensors.restart();
+      toppling.reset();
       break;
-    case Command::snapshot: c.snapshot_of->set_value(Snapshot{modules, drawer_watch}); break;
+    case Command::snapshot: c.snapshot_of->set_value(Snapshot{modules, drawer_watch, {simulated, toppling}}); break;
     case Command::pause: paused = true; break;
     case Command::resume: paused = false; break;
     case Command::speed: speed = c.speed_factor; break;
@@ -184,7 +191,9 @@ void Director::Impl::execute(const Command& c) {
       motion().reset();
       restart_watches();
       sensors.restart();
+      toppling.reset();
       break;
+    case Command::set_mismatch: take_mismatch(c); break;
     case Command::take_control: take_controller(c); break;
   }
 }
@@ -199,6 +208,13 @@ void Director::Impl::take_controller(const Command& c) {
   controller_status.settings = c.controller_settings;
   controller_status.answers = controller_status.misses = 0;
   motion().set_external(ExternalTorque{});
+}
+
+void Director::Impl::take_mismatch(const Command& c) {
+  if (motion().fallen() && !toppling) toppling = simulated;  // the robot it fell as
+  simulated = c.simulated;
+  mismatch = c.simulated ? c.mismatch : nullptr;
+  motion().simulate(simulated.get());
 }
 
 void Director::Impl::release_controller(const std::string& reason) {
@@ -289,6 +305,7 @@ void Director::Impl::draw() {
   f.tipping = motion().fallen();
   f.speed = speed;
   f.paused = paused;
+  f.mismatch = mismatch;
   f.external_control = controller_status.external;
   f.controller_misses = controller_status.misses;
 }
@@ -317,6 +334,7 @@ void Director::Impl::publish() {
   s.next = motion().next_gait();
   s.plan_steps = motion().plan_steps();
   s.controller = controller_status;
+  s.mismatch = mismatch;
 }
 
 Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control,

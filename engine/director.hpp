@@ -6,6 +6,7 @@
 // No networking here and no threads of its own: the server runs run() on a thread of its choice,
 // or a test calls tick() directly.
 #include "controller_port.hpp"
+#include "model_mismatch.hpp"
 #include "modules.hpp"
 #include "offline_stage.hpp"
 #include "solution.hpp"
@@ -49,14 +50,16 @@ struct Frame {
   bool tipping = false;                       // the walk has stopped: walk is falling or fallen
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;
-  bool external_control = false;  // an external controller is in charge
-  long controller_misses = 0;     // its missed deadlines since it took charge
+  std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
+  bool external_control = false;                  // an external controller is in charge
+  long controller_misses = 0;                     // its missed deadlines since it took charge
 };
 
 /// A copy of the walk taken between two ticks: the modules under their watches, and the Drawer's.
 struct Snapshot {
   Modules modules;
   double drawer_watch = 0.0;  // simulated display periods since the start or the last reset (s × display rate)
+  std::vector<std::shared_ptr<const Model>> robots;  // the mismatched robots `modules` simulates, kept alive
 };
 
 /// Commands of the mailbox (the Writer's texts). Pause, reset, restart and snapshot are urgent:
@@ -66,10 +69,12 @@ struct Command {
   ///   set_gait  walk `plan` from the next step boundary, one gait a step, the last for good;
   ///   restart   back to the start, walking `plan`'s last gait (a gait given while the robot lies fallen);
   ///   snapshot  a copy of the Motion Coordinator's state, for simulating ahead (`snapshot` is fulfilled);
+  ///   set_mismatch  from the next motion cycle, the robot simulated is `simulated` (made by
+  ///               mismatched() of the Director's robot.model from `mismatch`), or, null, the model itself;
   ///   take_control  `controller` takes charge with `controller_settings` (ControllerPort), or, null,
   ///               the built-in control takes charge back;
   ///   pause, resume, reset, speed (`speed_factor`), push (`force`, `duration`).
-  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push, take_control } kind = pause;
+  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push, take_control, set_mismatch } kind = pause;
   std::vector<std::shared_ptr<const Solution>> plan;    // set_gait, restart: solved gaits (solve off the loop)
   double speed_factor = 1.0;                            // speed: 0.1 to 4 (no unit)
   std::array<double, 3> force{};                        // push: N, world frame, on the trunk's mass centre
@@ -77,6 +82,8 @@ struct Command {
   std::shared_ptr<std::promise<Snapshot>> snapshot_of;  // snapshot: fulfilled at the next tick
   std::shared_ptr<ControllerPort> controller;           // take_control: the one taking charge, or null
   ControllerSettings controller_settings;               // take_control: what it asked for
+  std::shared_ptr<const Model> simulated;               // set_mismatch: the robot simulated, or null
+  std::shared_ptr<const ModelMismatch> mismatch;        // set_mismatch: how it differs (for the status)
   /// Any kind, optional: called on the loop's thread at the end of the tick that took the
   /// command, once status() shows what it did (a REST answer is sent from it, so that the next
   /// read sees its own write). Keep it short: it runs inside the tick.
@@ -125,6 +132,7 @@ struct SimStatus {
   std::shared_ptr<const Solution> next;  // the gait a planned change ends with, if one waits
   int plan_steps = 0;                    // steps until `next` is walked (0: none waits)
   ControllerStatus controller;
+  std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
 };
 
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.

@@ -49,7 +49,7 @@ const char* walk_state_name(WalkState state) {
 
 MotionCoordinator::MotionCoordinator(const Model& model, const World& world, std::shared_ptr<const Solution> gait,
                                      OnlineSettings settings, const Model* simulated)
-    : model_(simulated ? *simulated : model),
+    : model_(simulated ? simulated : &model),
       controller_model_(simulated ? &model : nullptr),
       world_(world),
       settings_(settings),
@@ -123,6 +123,13 @@ void MotionCoordinator::set_external(const ExternalTorque& command) {
   sample_fresh_ = false;  // the last sample's q̈ was for the torques before
 }
 
+void MotionCoordinator::simulate(const Model* simulated) {
+  const Model* model = controller_model_ ? controller_model_ : model_;
+  model_ = simulated ? simulated : model;
+  controller_model_ = simulated ? model : nullptr;
+  sample_fresh_ = false;  // the last sample's q̈ was the other robot's
+}
+
 void MotionCoordinator::reset() { start(std::shared_ptr<const Nominal>(gait_)); }
 
 void MotionCoordinator::restart(std::shared_ptr<const Solution> gait) {
@@ -134,7 +141,7 @@ void MotionCoordinator::stop(Fall::Cause cause, const std::string& what) {
 }
 
 void MotionCoordinator::end_walk(Fall::Cause cause, const std::string& what) {
-  fall_over(other_fall(cause, support_, what, com_over_sole(), model_.sole, sole_corners(support_), time_));
+  fall_over(other_fall(cause, support_, what, com_over_sole(), model_->sole, sole_corners(support_), time_));
 }
 
 const std::string& MotionCoordinator::reason() const {
@@ -153,7 +160,7 @@ void MotionCoordinator::fall_over(const Fall& fall) {
     return;
   }
   const Vec2 towards = fall.cause == Fall::Cause::zmp_left_sole ? zmp_ : com_over_sole();
-  topple_.emplace(model_, world_, poses, edge_towards(sole_corners(support_), support_, towards, model_.sole),
+  topple_.emplace(*model_, world_, poses, edge_towards(sole_corners(support_), support_, towards, model_->sole),
                   support_);
   qd_.setZero();  // the joints lock
   qdd_.setZero();
@@ -273,7 +280,7 @@ bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, 
     }
     case Control::balance: {
       BalanceCommand command;
-      if (!balance_command(controller_tree(), d, model_.sole, ref, q, qd, sensing_, settings_.balance, command))
+      if (!balance_command(controller_tree(), d, model_->sole, ref, q, qd, sensing_, settings_.balance, command))
         return false;
       torque = command.torque;
       if (commanded_zmp) *commanded_zmp = command.zmp;
@@ -334,8 +341,8 @@ void MotionCoordinator::sample() {
          << " foot lifted off the floor (the floor would have had to pull it down with " << -fz << " N)";
     return end_walk(Fall::Cause::foot_lifted, what.str());
   }
-  if (!model_.sole.contains(zmp_.x(), zmp_.y()))
-    return fall_over(zmp_fall(support_, zmp_, model_.sole, sole_corners(support_), time_));
+  if (!model_->sole.contains(zmp_.x(), zmp_.y()))
+    return fall_over(zmp_fall(support_, zmp_, model_->sole, sole_corners(support_), time_));
   if (std::abs(q_[waist_pitch]) >= kFallen || std::abs(q_[waist_roll]) >= kFallen) {
     std::ostringstream what;
     what << "its trunk fell over (waist pitch " << q_[waist_pitch] << " rad, roll " << q_[waist_roll] << " rad)";
@@ -349,7 +356,7 @@ void MotionCoordinator::step_boundary(double t) {
   TreeKinematics kin;
   kinematics(kin);
   const Side next_support = other(support_);
-  const Pose foot = world_pose(kin, support_, model_.foot[static_cast<int>(next_support)]);
+  const Pose foot = world_pose(kin, support_, model_->foot[static_cast<int>(next_support)]);
   const Vec3 next_origin = foot * sole_centre_[static_cast<int>(next_support)];
   // The foot frame at zero pseudo-joint angles is parallel to the world: R = R_x(roll) R_y(pitch).
   const Mat3& R = foot.linear();
@@ -396,7 +403,7 @@ Pose MotionCoordinator::world_pose(const TreeKinematics& kin, Side support, int 
 }
 
 void MotionCoordinator::record(const TreeKinematics& kin, std::vector<Pose>& out) const {
-  out.resize(model_.links.size());
+  out.resize(model_->links.size());
   for (std::size_t l = 0; l < out.size(); ++l) out[l] = world_pose(kin, support_, static_cast<int>(l));
 }
 
@@ -419,18 +426,18 @@ Vec3 MotionCoordinator::com_world() const {
   kinematics(kin);
   Vec3 com = Vec3::Zero();
   for (int j = 0; j < kDof; ++j) com += tree().body[j].inertia.mass * kin.link[j].com;
-  return origin_ + com / model_.mass;
+  return origin_ + com / model_->mass;
 }
 
 Pose MotionCoordinator::trunk_pose() const {
   if (topple_) {
     std::vector<Pose> poses;
     topple_->poses(poses);
-    return poses[model_.trunk];
+    return poses[model_->trunk];
   }
   TreeKinematics kin;
   kinematics(kin);
-  return world_pose(kin, support_, model_.trunk);
+  return world_pose(kin, support_, model_->trunk);
 }
 
 Vec3 MotionCoordinator::trunk_angular_velocity() const {
@@ -447,9 +454,9 @@ Vec3 MotionCoordinator::trunk_angular_velocity() const {
 SoleCorners MotionCoordinator::sole_corners(Side foot) const {
   TreeKinematics kin;
   kinematics(kin);
-  const Pose pose = world_pose(kin, support_, model_.foot[static_cast<int>(foot)]);
+  const Pose pose = world_pose(kin, support_, model_->foot[static_cast<int>(foot)]);
   const Vec3 c = sole_centre_[static_cast<int>(foot)];
-  const double a = 0.5 * model_.sole.length, b = 0.5 * model_.sole.width;
+  const double a = 0.5 * model_->sole.length, b = 0.5 * model_->sole.width;
   return {pose * (c + Vec3(a, b, 0)), pose * (c + Vec3(a, -b, 0)), pose * (c + Vec3(-a, -b, 0)),
           pose * (c + Vec3(-a, b, 0))};
 }

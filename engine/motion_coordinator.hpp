@@ -113,6 +113,11 @@ class MotionCoordinator {
   /// From the next motion cycle on, the torques are the control's plus `command`'s (held until
   /// the next call; the default ExternalTorque is the built-in control alone). Throws nothing.
   void set_external(const ExternalTorque& command);
+  /// From the next motion cycle on, the robot simulated is `simulated` (the same links and joints
+  /// as the model, other mass properties: model_mismatch.hpp), or the model itself when null; the
+  /// state carries over. It must outlive its use, and a fall in progress keeps turning the robot
+  /// it began with. Throws nothing.
+  void simulate(const Model* simulated);
   const ExternalTorque& external() const { return external_; }
   /// The walk ends (BopBop World: a stumble) for `cause`, `what` saying it in words; no-op after a fall.
   void stop(Fall::Cause cause, const std::string& what);
@@ -197,9 +202,9 @@ class MotionCoordinator {
     double duration = 0.0;
   };
 
-  const SupportTree& tree() const { return model_.support_tree(support_); }  // the simulated robot's
-  const SupportTree& controller_tree() const {                               // the model's the controller computes with
-    return (controller_model_ ? *controller_model_ : model_).support_tree(support_);
+  const SupportTree& tree() const { return model_->support_tree(support_); }  // the simulated robot's
+  const SupportTree& controller_tree() const {  // the model's the controller computes with
+    return (controller_model_ ? controller_model_ : model_)->support_tree(support_);
   }
   void start(std::shared_ptr<const Nominal> gait);
   void substep(double t0, double dt, bool pushed);
@@ -218,7 +223,7 @@ class MotionCoordinator {
   Pose world_pose(const TreeKinematics& kin, Side support, int link) const;
   void record(const TreeKinematics& kin, std::vector<Pose>& out) const;
 
-  const Model& model_;             // the robot simulated: its dynamics, mass centre, poses and falls
+  const Model* model_;             // the robot simulated: its dynamics, mass centre, poses and falls
   const Model* controller_model_;  // the model the controller computes with, when it is not model_ (else null)
   const World& world_;
   OnlineSettings settings_;

@@ -1,5 +1,7 @@
 #include "solution_io.hpp"
 
+#include "sensors.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -170,6 +172,52 @@ json mismatch_to_json(const ModelMismatch& mismatch) {
                    {"mass_scale", m.mass_scale},
                    {"inertia_scale", m.inertia_scale},
                    {"com_shift", {m.com_shift.x(), m.com_shift.y(), m.com_shift.z()}}});
+  return out;
+}
+
+namespace {
+
+// The noise's numbers, by name: what noise_from_json accepts besides imu_rate_bias and seed.
+const std::pair<const char*, double SensorNoise::*> kNoiseNumbers[] = {
+    {"encoder_angle", &SensorNoise::encoder_angle},
+    {"encoder_rate", &SensorNoise::encoder_rate},
+    {"encoder_resolution", &SensorNoise::encoder_resolution},
+    {"cop", &SensorNoise::cop},
+    {"normal_force", &SensorNoise::normal_force},
+    {"imu_angle", &SensorNoise::imu_angle},
+    {"imu_rate", &SensorNoise::imu_rate}};
+
+}  // namespace
+
+SensorNoise noise_from_json(const json& j) {
+  if (!j.is_object()) throw ParameterError("noise", "noise must be an object of the sensors' noise");
+  SensorNoise noise;
+  for (const auto& [key, value] : j.items()) {
+    const std::string field = "noise." + key;
+    const auto number = std::find_if(std::begin(kNoiseNumbers), std::end(kNoiseNumbers),
+                                     [&key = key](const auto& f) { return key == f.first; });
+    if (number != std::end(kNoiseNumbers)) {
+      noise.*(number->second) = number_field(value, field);
+    } else if (key == "imu_rate_bias") {
+      noise.imu_rate_bias = vector_field(value, field);
+    } else if (key == "seed") {
+      if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0))
+        throw ParameterError(field, field + " must be a whole number from 0 to 2^64 - 1");
+      noise.seed = value.get<std::uint64_t>();
+    } else {
+      throw ParameterError(field, "unknown field " + field +
+                                      " (accepted: encoder_angle, encoder_rate, encoder_resolution, cop, normal_force, "
+                                      "imu_angle, imu_rate, imu_rate_bias, seed)");
+    }
+  }
+  return noise;
+}
+
+json noise_to_json(const SensorNoise& noise) {
+  json out = json::object();
+  for (const auto& [name, member] : kNoiseNumbers) out[name] = noise.*member;
+  out["imu_rate_bias"] = {noise.imu_rate_bias.x(), noise.imu_rate_bias.y(), noise.imu_rate_bias.z()};
+  out["seed"] = noise.seed;
   return out;
 }
 

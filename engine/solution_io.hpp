@@ -36,6 +36,16 @@ nlohmann::json body_to_json(const BodyParameters& body);
 ModelMismatch mismatch_from_json(const nlohmann::json& j);
 /// [{link, mass_scale, inertia_scale, com_shift}]. Throws nothing of its own.
 nlohmann::json mismatch_to_json(const ModelMismatch& mismatch);
+struct SensorNoise;  // sensors.hpp
+
+/// The sensors' noise (api.md, "WebSocket: /controller"): {encoder_angle, encoder_rate,
+/// encoder_resolution, cop, normal_force, imu_angle, imu_rate, imu_rate_bias: [x, y, z], seed},
+/// each optional (0, and seed 1, when absent). Not validated: Sensors and validate() do it.
+/// @throws ParameterError naming "noise" (not an object) or "noise.<field>": unknown, not a
+///   number, imu_rate_bias not three numbers, seed not a whole number from 0 to 2^64 - 1.
+SensorNoise noise_from_json(const nlohmann::json& j);
+/// Every field of `noise`. Throws nothing of its own.
+nlohmann::json noise_to_json(const SensorNoise& noise);
 /// "converged" and every kSummaryFields entry, in the units of Summary.
 nlohmann::json summary_to_json(const Summary& summary);
 /// The solved gait of api.md: gait, summary, support foot, frame, the joint names of `model`

@@ -14,6 +14,7 @@ import { bindShortcuts } from './keyboard.js';
 import { FrameHistory, PARTS } from './history.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
+import { ModelErrorControls } from './model_error.js';
 import { LivePlots } from './plots.js';
 import { Presets } from './presets.js';
 import { Preview } from './preview.js';
@@ -249,6 +250,7 @@ class Controls {
     this.onReplay = () => {};  // (recording, name): set by the timeline
     this.recordings = new Recordings($('recordings'), $('scene'), (recording, name) => this.onReplay(recording, name));
     this.sim = new SimControls($('sim'), openapi);
+    this.modelError = new ModelErrorControls($('model-error'), model);
     this.fall = new FallNotice($('tipping'), () => this.sim.reset());
     this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
     this.sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);

@@ -61,6 +61,88 @@ py::array block(const std::vector<T>& values, std::vector<py::ssize_t> shape) {
   return std::move(array);
 }
 
+// A numpy copy of an Eigen vector (the readings are the instant's, not a buffer to view).
+template <int N>
+py::array vector_array(const Eigen::Matrix<double, N, 1>& v) {
+  py::array_t<double> array(N);
+  std::copy(v.data(), v.data() + N, array.mutable_data());
+  return std::move(array);
+}
+
+// The readings as a controller in Python gets them: /controller's message, with numpy arrays in
+// the actuated order (api.md, "WebSocket: /controller").
+py::dict readings_dict(const SensorReadings& r) {
+  const Eigen::Quaterniond& o = r.trunk_orientation;
+  py::dict sole(py::arg("cop") = vector_array<2>(r.cop), py::arg("normal_force") = r.normal_force);
+  py::dict imu(py::arg("orientation") = vector_array<4>(Eigen::Vector4d(o.w(), o.x(), o.y(), o.z())),
+               py::arg("rate") = vector_array<3>(r.trunk_rate));
+  py::dict reference(py::arg("q") = vector_array<kActuated>(r.reference_q),
+                     py::arg("qd") = vector_array<kActuated>(r.reference_qd),
+                     py::arg("torque") = vector_array<kActuated>(r.feed_forward));
+  return py::dict(py::arg("time") = r.time, py::arg("step") = r.step, py::arg("support_foot") = side_name(r.support),
+                  py::arg("q") = vector_array<kActuated>(r.q), py::arg("qd") = vector_array<kActuated>(r.qd),
+                  py::arg("sole") = sole, py::arg("imu") = imu, py::arg("reference") = reference);
+}
+
+// A controller's answer: 8 numbers in the actuated order, or {joint name: N m}; each finite and
+// within kMaxControllerTorque. @throws ParameterError naming the joint.
+VecA torques_of(const py::handle& answer) {
+  VecA added = VecA::Zero();
+  const auto put = [&added](int j, const py::handle& value) {
+    const double t = value.cast<double>();
+    if (!std::isfinite(t) || std::abs(t) > kMaxControllerTorque)
+      throw ParameterError(std::string("torque.") + kActuatedNames[j],
+                           std::string("torque.") + kActuatedNames[j] + " must be a number from -500 to 500 N m, got " +
+                               std::to_string(t));
+    added[j] = t;
+  };
+  if (py::isinstance<py::dict>(answer)) {
+    for (const auto& [key, value] : answer.cast<py::dict>()) {
+      const std::string name = py::str(key);
+      const auto at = std::find(kActuatedNames.begin(), kActuatedNames.end(), name);
+      if (at == kActuatedNames.end()) throw ParameterError("torque." + name, "no joint " + name);
+      put(static_cast<int>(at - kActuatedNames.begin()), value);
+    }
+    return added;
+  }
+  const py::sequence values = answer.cast<py::sequence>();
+  if (values.size() != kActuated) throw ParameterError("torque", "torque must be 8 numbers or {joint: N m}");
+  for (int j = 0; j < kActuated; ++j) put(j, values[j]);
+  return added;
+}
+
+// A controller in this process, in lock-step: each instant calls it with the GIL taken. What it
+// raises, or a refused answer, lets it go and is raised again from advance().
+class PythonControllerPort : public ControllerPort {
+ public:
+  explicit PythonControllerPort(py::object controller) : controller_(std::move(controller)) {}
+  ~PythonControllerPort() override {
+    py::gil_scoped_acquire gil;  // the Director may let go of it on its loop, without the GIL
+    controller_ = py::object();
+  }
+
+  ControllerAnswer exchange(const SensorReadings& readings, double) override {
+    py::gil_scoped_acquire gil;
+    try {
+      return {ControllerAnswer::torques, ExternalTorque{torques_of(controller_(readings_dict(readings))), true}, ""};
+    } catch (py::error_already_set& e) {
+      error_ = std::make_exception_ptr(std::move(e));
+      return {ControllerAnswer::released, {}, "the controller raised an exception"};
+    } catch (const std::exception& e) {
+      error_ = std::current_exception();
+      return {ControllerAnswer::released, {}, std::string("the controller was refused: ") + e.what()};
+    }
+  }
+  void fell(const std::string&) override {}  // the frames and the status say it
+
+  /// What it raised, once (then null).
+  std::exception_ptr take_error() { return std::exchange(error_, nullptr); }
+
+ private:
+  py::object controller_;
+  std::exception_ptr error_;
+};
+
 /// The Director and the robot it walks, one advance at a time; any thread, one call at a time.
 class PyWalk {
  public:
@@ -87,7 +169,34 @@ class PyWalk {
       std::lock_guard<std::mutex> lock(mutex_);
       for (long i = 0; i < ticks; ++i) log.add(director_->tick());
     }
+    if (controller_)
+      if (std::exception_ptr error = controller_->take_error()) std::rethrow_exception(error);
     return frames(log, static_cast<py::ssize_t>(ticks));
+  }
+
+  // An in-process controller takes charge (lock-step at `rate`), or with None the built-in control.
+  void take_control(const py::object& controller, double rate, bool feedback, const py::object& noise) {
+    Command c;
+    c.kind = Command::take_control;
+    if (!controller.is_none()) {
+      controller_ = std::make_shared<PythonControllerPort>(controller);
+      c.controller = controller_;
+      c.controller_settings.rate = rate;
+      c.controller_settings.feedback = feedback;
+      if (!noise.is_none()) c.controller_settings.noise = noise_from_json(to_json(noise));
+    }
+    post(c);
+  }
+
+  void set_mismatch(const py::object& mismatch) {
+    Command c;
+    c.kind = Command::set_mismatch;
+    const ModelMismatch m = mismatch.is_none() ? ModelMismatch{} : mismatch_from_json(to_json(mismatch));
+    if (!m.empty()) {
+      c.simulated = std::make_shared<const Model>(mismatched(model_.robot->model, m));
+      c.mismatch = std::make_shared<const ModelMismatch>(m);
+    }
+    post(c);
   }
 
   void post(Command command) {
@@ -121,6 +230,10 @@ class PyWalk {
                  py::arg("tipping") = s.tipping, py::arg("tipping_reason") = s.tipping_reason,
                  py::arg("gait") = s.gait->gait);
     out["pending"] = s.next ? py::cast(s.next->gait) : py::object(py::none());
+    out["controller"] = py::dict(py::arg("in_charge") = s.controller.external ? "external" : "built-in",
+                                 py::arg("answers") = s.controller.answers, py::arg("misses") = s.controller.misses,
+                                 py::arg("released") = s.controller.released);
+    out["mismatch"] = s.mismatch ? to_python(mismatch_to_json(*s.mismatch)) : py::list();
     return out;
   }
 
@@ -148,7 +261,8 @@ class PyWalk {
   ModelMismatch mismatch_;  // how the robot simulated differs from the model
   Model simulated_;         // the robot simulated: mismatched(model, mismatch_)
   std::unique_ptr<Director> director_;
-  std::mutex mutex_;  // one tick or post at a time
+  std::shared_ptr<PythonControllerPort> controller_;  // the last in-process controller given
+  std::mutex mutex_;                                  // one tick or post at a time
 };
 
 }  // namespace
@@ -201,8 +315,20 @@ with (api.md "Model uncertainty"); ParameterError names a bad field.)")
             w.post(c);
           },
           "Back to the start of the current gait, at the origin.")
+      .def("take_control", &PyWalk::take_control, py::arg("controller"), py::kw_only(), py::arg("rate") = 200.0,
+           py::arg("feedback") = true, py::arg("noise") = py::none(),
+           "Your controller takes charge from the next tick, in lock-step: at `rate` Hz of simulated time (50 Hz to\n"
+           "the motion rate, dividing it) controller(readings) is called with the sensors' readings (a dict as\n"
+           "/controller's readings message, numpy arrays in the actuated order) and returns the torques added to\n"
+           "the solved ones: 8 numbers or {joint: N m}, each within 500 N m. feedback=False switches the built-in\n"
+           "feedback off; noise={...} as /controller's hello (api.md). What it raises ends its charge and is raised\n"
+           "again from advance(). None gives the torques back to the built-in control.")
+      .def("set_mismatch", &PyWalk::set_mismatch, py::arg("mismatch"),
+           "From the next tick, the robot simulated differs from the model as `mismatch` says ([] or None: it does "
+           "not).")
       .def_property_readonly("status", &PyWalk::status,
-                             "{'time', 'step', 'support_foot', 'tipping', 'tipping_reason', 'gait', 'pending'}");
+                             "{'time', 'step', 'support_foot', 'tipping', 'tipping_reason', 'gait', 'pending',\n"
+                             "'controller': {'in_charge', 'answers', 'misses', 'released'}, 'mismatch'}");
 }
 
 }  // namespace bopbop::python

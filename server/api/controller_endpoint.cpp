@@ -2,6 +2,8 @@
 
 #include "json_appender.hpp"
 
+#include "engine/solution_io.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -27,13 +29,6 @@ JointValues values_of(const VecA& v) {
 const char* timing_name(ControllerTiming t) { return t == ControllerTiming::lock_step ? "lock-step" : "real-time"; }
 const char* on_miss_name(OnMiss m) { return m == OnMiss::hold ? "hold" : "built-in"; }
 
-// A number field of an object, if present; ParameterError naming it when it is not a number.
-void number_field(const json& object, const char* key, const std::string& field, double& out) {
-  if (!object.contains(key)) return;
-  if (!object[key].is_number()) throw ParameterError(field, field + " must be a number");
-  out = object[key].get<double>();
-}
-
 // One of two names; ParameterError naming the field otherwise.
 template <typename T>
 void choice_field(const json& object, const char* key, const char* a, T a_value, const char* b, T b_value, T& out) {
@@ -47,38 +42,13 @@ void choice_field(const json& object, const char* key, const char* a, T a_value,
     throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
 }
 
-SensorNoise noise_of(const json& noise) {
-  SensorNoise n;
-  if (!noise.is_object()) throw ParameterError("noise", "noise must be an object of the sensors' noise");
-  for (const auto& [key, value] : noise.items())
-    if (key != "encoder_angle" && key != "encoder_rate" && key != "encoder_resolution" && key != "cop" &&
-        key != "normal_force" && key != "imu_angle" && key != "imu_rate" && key != "imu_rate_bias" && key != "seed")
-      throw ParameterError("noise." + key, "noise." + key + " is not a sensor's noise (docs/api.md)");
-  number_field(noise, "encoder_angle", "noise.encoder_angle", n.encoder_angle);
-  number_field(noise, "encoder_rate", "noise.encoder_rate", n.encoder_rate);
-  number_field(noise, "encoder_resolution", "noise.encoder_resolution", n.encoder_resolution);
-  number_field(noise, "cop", "noise.cop", n.cop);
-  number_field(noise, "normal_force", "noise.normal_force", n.normal_force);
-  number_field(noise, "imu_angle", "noise.imu_angle", n.imu_angle);
-  number_field(noise, "imu_rate", "noise.imu_rate", n.imu_rate);
-  if (noise.contains("imu_rate_bias")) {
-    const json& b = noise["imu_rate_bias"];
-    if (!b.is_array() || b.size() != 3 || !b[0].is_number() || !b[1].is_number() || !b[2].is_number())
-      throw ParameterError("noise.imu_rate_bias", "noise.imu_rate_bias must be [x, y, z] in rad/s");
-    n.imu_rate_bias = Vec3(b[0].get<double>(), b[1].get<double>(), b[2].get<double>());
-  }
-  if (noise.contains("seed")) {
-    if (!noise["seed"].is_number_unsigned())
-      throw ParameterError("noise.seed", "noise.seed must be a whole number from 0 to 2^64 - 1");
-    n.seed = noise["seed"].get<std::uint64_t>();
-  }
-  return n;
-}
-
 // The hello's settings (docs/api.md); the Director checks their ranges when it is posted.
 ControllerSettings settings_of(const json& hello) {
   ControllerSettings s;
-  number_field(hello, "rate", "rate", s.rate);
+  if (hello.contains("rate")) {
+    if (!hello["rate"].is_number()) throw ParameterError("rate", "rate must be a number of Hz");
+    s.rate = hello["rate"].get<double>();
+  }
   choice_field(hello, "timing", "lock-step", ControllerTiming::lock_step, "real-time", ControllerTiming::real_time,
                s.timing);
   choice_field(hello, "on_miss", "hold", OnMiss::hold, "built-in", OnMiss::built_in, s.on_miss);
@@ -86,20 +56,8 @@ ControllerSettings settings_of(const json& hello) {
     if (!hello["feedback"].is_boolean()) throw ParameterError("feedback", "feedback must be true or false");
     s.feedback = hello["feedback"].get<bool>();
   }
-  if (hello.contains("noise")) s.noise = noise_of(hello["noise"]);
+  if (hello.contains("noise")) s.noise = noise_from_json(hello["noise"]);
   return s;
-}
-
-json noise_json(const SensorNoise& n) {
-  return {{"encoder_angle", n.encoder_angle},
-          {"encoder_rate", n.encoder_rate},
-          {"encoder_resolution", n.encoder_resolution},
-          {"cop", n.cop},
-          {"normal_force", n.normal_force},
-          {"imu_angle", n.imu_angle},
-          {"imu_rate", n.imu_rate},
-          {"imu_rate_bias", {n.imu_rate_bias.x(), n.imu_rate_bias.y(), n.imu_rate_bias.z()}},
-          {"seed", n.seed}};
 }
 
 }  // namespace
@@ -285,7 +243,7 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
       {"timing", timing_name(settings.timing)},
       {"on_miss", on_miss_name(settings.on_miss)},
       {"feedback", settings.feedback},
-      {"noise", noise_json(settings.noise)},
+      {"noise", noise_to_json(settings.noise)},
       {"motion_rate", context_.live.rates().motion},
       {"torque_limit", kMaxControllerTorque},
       {"joints", joints}}.dump())});

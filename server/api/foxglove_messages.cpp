@@ -3,6 +3,8 @@
 #include "json_appender.hpp"
 #include "live_simulation.hpp"
 
+#include "engine/solution_io.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
@@ -254,11 +256,21 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
     if (f.paused != last_paused_)
       events_.push_back(f.paused ? WalkEvent{WalkEvent::pause, "paused"} : WalkEvent{WalkEvent::resume, "resumed"});
   }
+  // Who drives and which robot is simulated: also on a recording's first frame, when not the defaults.
+  if (f.external_control != last_external_)
+    events_.push_back({WalkEvent::control, f.external_control ? "an external controller is in charge"
+                                                              : "the built-in control is in charge"});
+  if (f.mismatch != last_mismatch_)
+    events_.push_back({WalkEvent::mismatch, f.mismatch ? "model error: the robot simulated differs from the model: " +
+                                                             mismatch_to_json(*f.mismatch).dump()
+                                                       : "model error cleared: the robot simulated is the model"});
   last_index_ = f.index;
   last_step_ = f.step;
   last_tipping_ = f.tipping;
   last_pushed_ = pushed;
   last_paused_ = f.paused;
+  last_external_ = f.external_control;
+  last_mismatch_ = f.mismatch;
   return events_;
 }
 
@@ -278,8 +290,9 @@ WalkEvent FoxgloveWriter::gait_taken(const Solution& gait) {
 }
 
 std::string FoxgloveWriter::event(const WalkEvent& event, const Frame& f) {
-  static const char* const kNames[] = {"step", "push", "tipping", "reset", "gait", "pause", "resume"};
-  static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2};  // foxglove.LogLevel: info, warning, error
+  static const char* const kNames[] = {"step",  "push",   "tipping", "reset",   "gait",
+                                       "pause", "resume", "control", "mismatch"};
+  static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2, 2, 3};  // foxglove.LogLevel: info, warning, error
   return nlohmann::json{{"timestamp", time_json(f.time)},
                         {"level", kLevels[event.kind]},
                         {"message", event.message},

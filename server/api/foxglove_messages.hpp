@@ -19,7 +19,7 @@ std::uint64_t foxglove_time(double seconds);
 
 /// Something that happened in the walk, found by comparing a frame with the one before it.
 struct WalkEvent {
-  enum Kind { step, push, tipping, reset, gait, pause, resume } kind = step;
+  enum Kind { step, push, tipping, reset, gait, pause, resume, control, mismatch } kind = step;
   std::string message;
 };
 
@@ -72,7 +72,8 @@ class FoxgloveWriter {
   std::string marks_;
   std::vector<WalkEvent> events_;
   long last_index_ = -1, last_step_ = 0;  // of the previous frame (-1: none yet)
-  bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false;
+  bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false, last_external_ = false;
+  std::shared_ptr<const ModelMismatch> last_mismatch_;
 };
 
 }  // namespace bopbop::api

@@ -181,7 +181,7 @@ void FoxgloveServer::set_parameters(http::StreamClient& client, const json& mess
   GaitRequest gait;
   try {
     bodies = parameter_bodies(message.contains("parameters") ? message["parameters"] : json());
-    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim);
+    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim, context_.robot.model);
     if (!bodies.gait.empty()) gait = gait_request(context_, bodies.gait);
   } catch (...) {
     return answer(client, id, answer_for(std::current_exception(), {0, "setParameters", "/foxglove"}), {});

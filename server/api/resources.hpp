@@ -47,9 +47,10 @@ ApiResponse walk_gait(ApiContext& context, const GaitRequest& request, const std
 /// the live simulation (sim_resource.cpp)
 void get_sim(ApiContext& context, Call& call);
 void put_sim(ApiContext& context, Call& call);
-/// The Director's commands for PUT /api/sim's body {"paused", "speed"}, checked; nothing is posted.
-/// @throws ApiError 400 invalid_parameter naming the field.
-std::vector<Command> sim_commands(const nlohmann::json& body);
+/// The Director's commands for PUT /api/sim's body {"paused", "speed", "mismatch"}, checked; nothing
+/// is posted. A mismatch is made into the robot simulated from `model` here, off the loop.
+/// @throws ApiError 400 invalid_parameter, or ParameterError, naming the field.
+std::vector<Command> sim_commands(const nlohmann::json& body, const Model& model);
 void post_reset(ApiContext& context, Call& call);
 void post_push(ApiContext& context, Call& call);
 

@@ -2,6 +2,9 @@
 #include "request_fields.hpp"
 #include "resources.hpp"
 
+#include "engine/model_mismatch.hpp"
+#include "engine/solution_io.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -43,7 +46,8 @@ json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
           {"auto_reset_in", auto_reset_in ? json(*auto_reset_in) : json(nullptr)},
           {"gait_pending", s.next != nullptr},
           {"pending_steps", s.plan_steps},
-          {"controller", controller_json(s.controller)}};
+          {"controller", controller_json(s.controller)},
+          {"mismatch", s.mismatch ? mismatch_to_json(*s.mismatch) : json::array()}};
 }
 
 // Posts `commands` and answers 200 once the loop has taken every one of them (at its next display
@@ -69,9 +73,9 @@ void get_sim(ApiContext& context, Call& call) {
   call.respond(http::json_response(200, sim_json(context.live.status(), context.live.auto_reset_in())));
 }
 
-std::vector<Command> sim_commands(const json& body) {
-  only_fields(body, {"paused", "speed"});
-  if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4) or both");
+std::vector<Command> sim_commands(const json& body, const Model& model) {
+  only_fields(body, {"paused", "speed", "mismatch"});
+  if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4), mismatch, or more than one");
   if (body.contains("paused") && !body.at("paused").is_boolean())
     throw invalid("paused", std::string("paused must be true or false, got ") + body.at("paused").type_name());
   std::vector<Command> commands;
@@ -80,6 +84,16 @@ std::vector<Command> sim_commands(const json& body) {
     speed.kind = Command::speed;
     speed.speed_factor = number_in(body.at("speed"), "speed", kSpeedFactor, "");
     commands.push_back(speed);
+  }
+  if (body.contains("mismatch")) {  // ParameterError naming mismatch[i].field for a bad one
+    Command change;
+    change.kind = Command::set_mismatch;
+    const ModelMismatch mismatch = mismatch_from_json(body.at("mismatch"));
+    if (!mismatch.empty()) {
+      change.simulated = std::make_shared<const Model>(mismatched(model, mismatch));
+      change.mismatch = std::make_shared<const ModelMismatch>(mismatch);
+    }
+    commands.push_back(change);
   }
   if (body.contains("paused")) {
     Command pause;
@@ -91,7 +105,7 @@ std::vector<Command> sim_commands(const json& body) {
 
 void put_sim(ApiContext& context, Call& call) {
   const json body = http::json_body(call.request, true);
-  apply_then_answer(context, call, sim_commands(body), body);
+  apply_then_answer(context, call, sim_commands(body, context.robot.model), body);
 }
 
 void post_reset(ApiContext& context, Call& call) {

@@ -104,6 +104,29 @@ class Session(ServerTestCase):
         again = sim_when(self.server, "the time to run again", lambda s: s["time"] > restarted["time"])
         self.assertEqual(again["walk"], "walking")
 
+    def test_a_model_error_set_on_the_live_walk_is_walked_shown_and_cleared(self):
+        heavy = [{"link": "trunk", "mass_scale": 1.15, "com_shift": [0.02, 0, 0]}]
+        self.assertEqual(self.server.json("POST", "/api/sim/reset")[0], 200)
+        status, answer = self.server.json("PUT", "/api/sim", {"mismatch": heavy})
+        self.assertEqual(status, 200, answer)
+        # The mismatch is read back as taken, the inertia scale filled in from the mass's.
+        self.assertEqual(answer["sim"]["mismatch"], [dict(heavy[0], inertia_scale=1.15)])
+        self.assertEqual(self.sim()["mismatch"], answer["sim"]["mismatch"])  # read your writes
+        walked = sim_when(self.server, "three steps on the heavier trunk", lambda s: s["step"] >= 3 or s["tipping"])
+        self.assertEqual(walked["walk"], "walking", walked["tipping_reason"])
+        for bad, field in (([{"link": "tail"}], "mismatch[0].link"),
+                           ([{"link": "trunk", "mass_scale": 3}], "mismatch[0].mass_scale"),
+                           ([{"link": "trunk", "com_shift": [0, 0, 0.5]}], "mismatch[0].com_shift[2]"),
+                           ({"link": "trunk"}, "mismatch")):
+            status, error = self.server.json("PUT", "/api/sim", {"mismatch": bad, "speed": 2})
+            self.assertEqual(status, 400, error)
+            self.assertEqual(error["error"]["field"], field)
+            self.assertEqual(self.sim()["speed"], 1)  # nothing of the refused change is taken
+        self.assertEqual(self.sim()["mismatch"], answer["sim"]["mismatch"])
+        status, cleared = self.server.json("PUT", "/api/sim", {"mismatch": []})
+        self.assertEqual(status, 200, cleared)
+        self.assertEqual(cleared["sim"]["mismatch"], [])
+
     def test_from_reset_starts_the_new_gait_now(self):
         before = sim_when(self.server, "some walking", lambda s: s["time"] > 0.5)
         status, answer = self.server.json("PUT", "/api/gait?from=reset", {"step_length": 0.25})

@@ -2,6 +2,7 @@
 // dynamics, not those of the model the gait was solved on and the feedback computes with. Checked
 // with the independent Newton-Euler pass: the walked motion's torques are what the simulated
 // robot needs for its accelerations, and not what the model would.
+#include "engine/director.hpp"
 #include "engine/dynamics.hpp"
 #include "engine/model_mismatch.hpp"
 #include "engine/motion_coordinator.hpp"
@@ -102,6 +103,71 @@ TEST(ModelMismatch, NoMismatchWalksExactlyAsTheModel) {
   }
   EXPECT_EQ(a.q(), b.q());
   EXPECT_EQ(a.torque(), b.torque());
+}
+
+// The Director's walk as its loop has it now (a snapshot, taken at the next tick).
+Snapshot snapshot_of(Director& director) {
+  Command c;
+  c.kind = Command::snapshot;
+  c.snapshot_of = std::make_shared<std::promise<Snapshot>>();
+  auto future = c.snapshot_of->get_future();
+  director.post(c);
+  director.tick();
+  return future.get();
+}
+
+Command set_mismatch(const ModelMismatch& mismatch) {
+  Command c;
+  c.kind = Command::set_mismatch;
+  if (!mismatch.empty()) {
+    c.simulated = std::make_shared<const Model>(mismatched(model(), mismatch));
+    c.mismatch = std::make_shared<const ModelMismatch>(mismatch);
+  }
+  return c;
+}
+
+TEST(ModelMismatch, SetOnTheLiveWalkTheNextCyclesObeyTheNewRobotsDynamicsAndNoneGoesBack) {
+  Director director(test_support::robot(), test_support::reference_gait());
+  for (int tick = 0; tick < 30; ++tick) director.tick();
+  director.post(set_mismatch(kHeavyTrunk));
+  director.tick();
+  const Model heavy = mismatched(model(), kHeavyTrunk);  // the same numbers as the Director's copy
+  const Snapshot now = snapshot_of(director);
+  const MotionCoordinator& mc = now.modules.motion();
+  const double scale = mc.torque().cwiseAbs().maxCoeff();
+  EXPECT_LT((torques_on(heavy, mc) - mc.torque()).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  EXPECT_GT((torques_on(model(), mc) - mc.torque()).cwiseAbs().maxCoeff(), 0.5);
+  ASSERT_TRUE(director.status().mismatch);
+  EXPECT_EQ(director.status().mismatch->at(0).link, "trunk");
+  ASSERT_EQ(now.robots.size(), 2u);
+  EXPECT_TRUE(now.robots[0]);  // the snapshot keeps the robot it simulates alive
+
+  director.post(set_mismatch({}));
+  director.tick();
+  const Snapshot later = snapshot_of(director);
+  const MotionCoordinator& back = later.modules.motion();
+  EXPECT_LT((torques_on(model(), back) - back.torque()).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  EXPECT_FALSE(director.status().mismatch);
+}
+
+TEST(ModelMismatch, TheLiveWalkGoesOnOnTheMismatchedRobotAndAChangeWhileFallingIsSafe) {
+  Director director(test_support::robot(), test_support::reference_gait());
+  director.post(set_mismatch(kHeavyTrunk));
+  Frame f = director.tick();
+  while (f.step < 6 && !f.tipping) f = director.tick();
+  EXPECT_FALSE(f.tipping) << director.status().tipping_reason;
+  ASSERT_TRUE(f.mismatch);
+  Command push;
+  push.kind = Command::push;
+  push.force = {0.0, 300.0, 0.0};
+  push.duration = 0.3;
+  director.post(push);
+  while (!f.tipping) f = director.tick();
+  director.post(set_mismatch({{"trunk", 0.8, 0.8, Vec3::Zero()}}));  // the fall goes on as the robot it fell as
+  director.post(set_mismatch({}));
+  for (int tick = 0; tick < 240 && f.walk != WalkState::fallen; ++tick) f = director.tick();
+  EXPECT_EQ(f.walk, WalkState::fallen);
+  EXPECT_FALSE(f.mismatch);
 }
 
 TEST(ModelMismatch, BadMismatchesAreRefusedByField) {

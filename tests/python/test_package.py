@@ -323,6 +323,88 @@ def test_a_walk_on_a_mismatched_robot_walks_otherwise_and_bad_fields_are_named()
     assert refused.value.field == "mismatch[0].mass_scale" and "0.5 and 2" in str(refused.value)
 
 
+def test_a_mismatch_set_on_a_walk_takes_effect_and_none_goes_back():
+    walk, nominal = bopbop.Walk(), bopbop.Walk()
+    walk.advance(0.5)
+    nominal.advance(0.5)
+    walk.set_mismatch([{"link": "trunk", "mass_scale": 1.15, "com_shift": [0.02, 0, 0]}])
+    frames, plain = walk.advance(2.0), nominal.advance(2.0)
+    assert walk.status["mismatch"][0]["link"] == "trunk"
+    assert not frames.tipping.any()
+    assert numpy.abs(frames.com - plain.com).max() > 1e-3  # m: the simulated robot changed
+    walk.set_mismatch([])
+    walk.advance(0.1)
+    assert walk.status["mismatch"] == []
+    with pytest.raises(bopbop.ParameterError) as refused:
+        walk.set_mismatch([{"link": "tail"}])
+    assert refused.value.field == "mismatch[0].link"
+
+
+def test_a_python_controller_adding_nothing_walks_as_the_built_in_control_and_reads_the_sensors():
+    seen = []
+
+    def nothing(readings):
+        seen.append(readings)
+        return [0.0] * 8
+
+    driven, alone = bopbop.Walk(), bopbop.Walk()
+    driven.take_control(nothing, rate=250)
+    a, b = driven.advance(2.0), alone.advance(2.0)
+    assert numpy.array_equal(a.q, b.q)  # bit for bit: the feedback is on and nothing is added
+    assert driven.status["controller"]["in_charge"] == "external"
+    assert driven.status["controller"]["answers"] == len(seen)
+    times = numpy.array([r["time"] for r in seen])
+    assert numpy.allclose(numpy.diff(times), 1 / 250, rtol=0, atol=1e-12)
+    first = seen[0]
+    assert first["q"].shape == (8,) and first["imu"]["orientation"].shape == (4,)
+    assert abs(numpy.linalg.norm(first["imu"]["orientation"]) - 1) < 1e-12
+    assert numpy.allclose(first["q"], first["reference"]["q"], atol=1e-9)  # it starts on its reference
+    assert first["sole"]["normal_force"] > 100  # N: the robot stands on the sole
+
+
+def test_a_python_controller_with_the_feedback_off_is_what_keeps_the_robot_up():
+    walk = bopbop.Walk()
+    walk.take_control(lambda r: {}, feedback=False)  # the solved torques alone: open loop
+    frames = walk.advance(3.0)
+    assert frames.tipping.any()
+
+
+def test_seeded_noise_repeats_and_a_raising_controller_hands_back_with_its_exception():
+    def run():
+        seen = []
+        walk = bopbop.Walk()
+        walk.take_control(lambda r: seen.append(r["q"]) or {}, rate=100,
+                          noise={"encoder_angle": 0.002, "seed": 9})
+        walk.advance(0.5)
+        return numpy.array(seen)
+    first, second = run(), run()
+    assert numpy.array_equal(first, second)
+    assert numpy.abs(first[0]).max() > 0
+
+    walk = bopbop.Walk()
+
+    def breaks(readings):
+        if readings["time"] > 0.2:
+            raise ValueError("my controller broke")
+        return {"waist_pitch": 0.0}
+    walk.take_control(breaks)
+    with pytest.raises(ValueError, match="my controller broke"):
+        walk.advance(1.0)
+    assert walk.status["controller"]["in_charge"] == "built-in"
+    assert walk.status["controller"]["released"] == "the controller raised an exception"
+    assert not walk.advance(1.0).tipping.any()  # the built-in control walks on
+    walk.take_control(lambda r: {"neck": 1.0})
+    with pytest.raises(bopbop.ParameterError) as refused:
+        walk.advance(0.1)
+    assert refused.value.field == "torque.neck"
+    with pytest.raises(bopbop.ParameterError) as refused:
+        walk.take_control(lambda r: {}, rate=300)
+    assert refused.value.field == "rate"
+    with pytest.raises(bopbop.ParameterError) as refused:
+        walk.take_control(lambda r: {}, noise={"cop": -1})
+    assert refused.value.field == "noise.cop"
+
+
 def test_optimize_equals_the_cli():
     expected = cli_json("optimize", "--vary", "step_period", "--criterion", "positive_work_per_metre")
     found = bopbop.optimize(["step_period"], criterion="positive_work_per_metre")

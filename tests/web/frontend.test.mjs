@@ -809,4 +809,29 @@ describe('BopBop in the browser', () => {
     await until(async () => (await text('#hud-control')) === 'built-in', { message: 'the built-in control back' });
     assert.equal((await api(server, 'GET', '/api/sim')).body.controller.released, 'the controller disconnected');
   });
+  test('a model error set from the Simulation card is walked and shown, a bad one is refused by its field, and Clear ends it', async () => {
+    await live();
+    const now = () => text('#mismatch-now');
+    await page.locator('#mismatch-link').selectOption('trunk');
+    await page.locator('#mismatch-mass').fill('1.15');
+    await page.locator('#mismatch-shift').fill('20');
+    await page.locator('#mismatch-set').click();
+    await until(async () => (await now()) === 'trunk: mass ×1.15, mass centre +20 mm', { message: 'the model error shown' });
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    assert.deepEqual(sim.mismatch, [{ link: 'trunk', mass_scale: 1.15, inertia_scale: 1.15, com_shift: [0.02, 0, 0] }]);
+    const t0 = await hudTime();
+    await until(async () => (await hudTime()) > t0 + 1, { message: 'a second walked on the heavier trunk' });
+    assert.ok(await page.locator('#tipping').isHidden());
+
+    await page.locator('#mismatch-mass').fill('3');
+    await page.locator('#mismatch-set').click();
+    await until(async () => (await page.locator('#mismatch-mass').getAttribute('aria-invalid')) === 'true',
+      { message: 'the mass marked invalid' });
+    assert.match(await text('#model-error .error'), /0\.5 and 2/);
+    assert.equal((await api(server, 'GET', '/api/sim')).body.mismatch.length, 1);  // the refused one changed nothing
+
+    await page.locator('#mismatch-clear').click();
+    await until(async () => (await now()) === 'none', { message: 'the model error cleared' });
+    assert.deepEqual((await api(server, 'GET', '/api/sim')).body.mismatch, []);
+  });
 });

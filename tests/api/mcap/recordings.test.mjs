@@ -175,7 +175,10 @@ suite('recordings over REST', () => {
     assert.equal((await api(server, 'PUT', '/api/sim', { paused: true })).status, 200);
     await new Promise((resolve) => setTimeout(resolve, 300));
     assert.equal((await api(server, 'PUT', '/api/sim', { paused: false })).status, 200);
+    const heavy = [{ link: 'trunk', mass_scale: 1.1 }];
+    assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: heavy })).status, 200);
     await until(async () => (await api(server, 'GET', '/api/recorder')).body.frames >= 90, { message: '90 frames' });
+    assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: [] })).status, 200);
     const stopped = await api(server, 'POST', '/api/recorder/stop');
     assert.equal(stopped.status, 201, JSON.stringify(stopped.body));
     assert.equal(stopped.body.name, 'walk-1');
@@ -190,6 +193,12 @@ suite('recordings over REST', () => {
     checkFile(file, stopped.body.frames, stopped.body.start, stopped.body.end);
     const events = (await messages(mcap.bytes, { topics: ['/bopbop/events'] })).map((m) => JSON.parse(decoder.decode(m.data)).event);
     for (const event of ['push', 'pause', 'resume']) assert.ok(events.includes(event), `${event} in ${events}`);
+    // The model error is recorded with the run, as it was set.
+    const logs = (await messages(mcap.bytes, { topics: ['/bopbop/events'] })).map((m) => JSON.parse(decoder.decode(m.data)));
+    const mismatch = logs.find((e) => e.event === 'mismatch');
+    assert.ok(mismatch, `a mismatch event in ${events}`);
+    assert.deepEqual(JSON.parse(mismatch.message.slice(mismatch.message.indexOf('['))),
+      [{ link: 'trunk', mass_scale: 1.1, inertia_scale: 1.1, com_shift: [0, 0, 0] }]);
     const csv = await download(server, 'walk-1', '?format=csv');
     assert.equal(csv.type, 'text/csv');
     const rows = parseCsv(decoder.decode(csv.bytes));
