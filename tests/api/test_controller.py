@@ -17,6 +17,7 @@ from bopbop_server import SOURCE, Server, ServerTestCase  # noqa: E402
 
 JOINTS = ["right_ankle_pitch", "right_knee_pitch", "right_hip_pitch", "left_ankle_pitch", "left_knee_pitch",
           "left_hip_pitch", "waist_pitch", "waist_roll"]
+LOCK_STEP_TIMEOUT = 2.0  # s, ControllerEndpoint::kLockStepTimeout: a silent lock-step controller is let go then
 
 
 class Controller:
@@ -187,6 +188,29 @@ class ExternalController(ServerTestCase):
         self.assertEqual(self.server.json("POST", "/api/sim/reset")[0], 200)
         self.wait_for_built_in()
 
+    def test_clients_that_vanish_mid_exchange_or_flood_garbage_leave_the_server_serving(self):
+        def vanish(k):
+            c = Controller(self.server)
+            c.send({"type": "hello", "rate": 1000, "timing": "lock-step" if k % 2 else "real-time"})
+            if k % 3 == 0:
+                for _ in range(50):
+                    c.send(os.urandom(64).hex())  # text, not JSON
+            c.ws.sock.close()  # no close handshake, perhaps while the Director waits for its answer
+        threads = [threading.Thread(target=vanish, args=(k,)) for k in range(24)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.wait_for_built_in()
+        status, sim = self.server.json("GET", "/api/sim")
+        self.assertEqual((status, sim["walk"]), (200, "walking"))
+        c = Controller(self.server)  # and the place is free for the next one
+        self.assertEqual(c.hello()["type"], "welcome")
+        c.answer(c.receive("readings"))
+        c.close()
+        self.wait_for_built_in()
+        self.assertIsNone(self.server.process.poll())
+
     def test_the_example_controller_walks_the_robot_in_lock_step(self):
         result = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "examples", "controller.py"), "--url",
                                  "ws://127.0.0.1:%d/controller" % self.server.port, "--seconds", "5"],
@@ -209,6 +233,21 @@ class ControllerWithAToken(unittest.TestCase):
             c.close()
         finally:
             server.stop()
+
+
+class ControllerWhenTheServerStops(unittest.TestCase):
+    def test_a_silent_lock_step_controller_does_not_hold_the_server_up(self):
+        server = Server().start()
+        c = Controller(server)
+        self.assertEqual(c.hello(timing="lock-step")["type"], "welcome")
+        c.receive("readings")  # and never answered: the Director waits in the exchange
+        started = time.monotonic()
+        self.assertEqual(server.stop(), 0)
+        # Before the lock-step timeout would have let it go: the stop releases the controller
+        # first (without that, the loop's join waits the whole timeout). The stop takes a few
+        # tenths of a second otherwise.
+        self.assertLess(time.monotonic() - started, LOCK_STEP_TIMEOUT)
+        c.ws.sock.close()
 
 
 if __name__ == "__main__":
