@@ -154,7 +154,8 @@ struct SupportTree {
 
 /// Everything BopBop is, from its URDF (load_model()): const after loading.
 struct Model {
-  std::string description;  // the height and mass the body was scaled to, from the URDF
+  std::string
+      description;  // the height and mass the body was scaled to (the URDF's bopbop-body line), else "FILE, M kg"
   std::vector<Link> links;
   std::array<Joint, kActuated> joints;  // in the actuated order
   int pelvis = -1, trunk = -1;

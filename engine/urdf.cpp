@@ -302,9 +302,6 @@ void check_structure(const std::string& path, const std::string& text, const urd
   check_pen(urdf, problems);
   check_soles(urdf, problems);
   check_visuals(urdf, problems);
-  if (text.find(kBodyTag) == std::string::npos)
-    problems.push_back(std::string("no line \"") + kBodyTag +
-                       " height=... m mass=... kg\" stating the body the file is scaled to");
   if (!problems.empty()) throw ModelError(path + ": " + join(problems, "; "));
 }
 
@@ -373,8 +370,13 @@ Sole sole_of(const urdf::ModelInterface& urdf, const Model& model, Side s) {
 }
 
 // The rest of the "bopbop-body:" line (up to a closing "-->"), e.g.
-// "height=1 m mass=30 kg hip_width=0.1 H".
-std::string body_description(const std::string& text) {
+// "height=1 m mass=30 kg hip_width=0.1 H"; a URDF of one's own without it, "FILE, M kg".
+std::string body_description(const std::string& path, const std::string& text, double mass) {
+  if (text.find(kBodyTag) == std::string::npos) {
+    std::ostringstream out;
+    out << std::filesystem::path(path).filename().string() << ", " << mass << " kg";
+    return out.str();
+  }
   const std::size_t start = text.find(kBodyTag) + std::strlen(kBodyTag);
   const std::string line = text.substr(start, std::min(text.find('\n', start), text.find("-->", start)) - start);
   const std::size_t first = line.find_first_not_of(" \t");
@@ -382,7 +384,7 @@ std::string body_description(const std::string& text) {
   return first == std::string::npos ? std::string() : line.substr(first, last - first + 1);
 }
 
-Model assemble(const urdf::ModelInterface& urdf, const std::string& text) {
+Model assemble(const std::string& path, const urdf::ModelInterface& urdf, const std::string& text) {
   Model model;
   LinkIndex index;
   add_links(*urdf.getRoot(), model, index);
@@ -394,7 +396,7 @@ Model assemble(const urdf::ModelInterface& urdf, const std::string& text) {
   model.pen_link = model.trunk;
   model.pen = to_pose(urdf.getLink(kPenLink)->parent_joint->parent_to_joint_origin_transform);
   model.mass = total_mass(model.links);
-  model.description = body_description(text);
+  model.description = body_description(path, text, model.mass);
   return model;
 }
 
@@ -542,7 +544,7 @@ Model model_from_urdf(const std::string& text, const std::string& source) {
   const std::set<std::string> xml_joints = joint_names_in_xml(source, text);
   const urdf::ModelInterfaceSharedPtr urdf = parse_urdf(source, text, xml_joints);
   check_structure(source, text, *urdf);
-  Model model = assemble(*urdf, text);
+  Model model = assemble(source, *urdf, text);
   check_mirror(source, model, sole_of(*urdf, model, Side::left));
   model.leg = leg_geometry(model);
   for (Side s : {Side::right, Side::left}) model.tree[side_index(s)] = support_tree(model, s);

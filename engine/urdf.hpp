@@ -11,8 +11,9 @@ namespace bopbop {
 /// The URDF must hold the 8 joints of kActuatedNames (revolute, in BopBop's topology: pelvis
 /// root, waist pitch then roll to the trunk, hip-knee-ankle on each side), a massless link
 /// "pen" fixed to the trunk, a box collision on each foot (the sole, the same on both feet up to
-/// mirroring), mirror-image legs, no negative mass, no joint whose lower limit is above its upper
-/// one, and a line "bopbop-body: ..." stating the body it is scaled to. Lengths in m, masses in
+/// mirroring), mirror-image legs, no negative mass, and no joint whose lower limit is above its
+/// upper one. A line "bopbop-body: ..." (what `bopbop body` writes) is the Model's description;
+/// without it, the description is the file's name and the total mass. Lengths in m, masses in
 /// kg, angles in rad, as URDF has them.
 /// @throws ModelError, starting with the path, when the file cannot be read, is not well-formed
 ///   XML, has a loop of joints, is not a URDF urdfdom accepts, or breaks any of the above (every

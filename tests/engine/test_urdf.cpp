@@ -597,9 +597,15 @@ TEST_F(UrdfErrors, ALoopOfJointsIsRefusedBeforeUrdfdomReadsIt) {
   EXPECT_CONTAINS(error(), "the joints make a loop through link right_shank");
 }
 
-TEST_F(UrdfErrors, MissingBodyLineIsNamed) {
+// A URDF of one's own need not say how it was made: it loads, described by its file and mass.
+TEST_F(UrdfErrors, WithoutTheBodyLineTheFileLoadsDescribedByItsNameAndMass) {
   replace("bopbop-body:", "body:");
-  EXPECT_CONTAINS(error(), "no line \"bopbop-body:");
+  path = write_temp("own_robot", text);
+  const Model own = load_model(path);
+  const Model reference = load_model(kUrdf);
+  EXPECT_EQ(own.description, std::filesystem::path(path).filename().string() + ", 30 kg");
+  EXPECT_NEAR(own.mass, reference.mass, 1e-12);
+  EXPECT_NE(reference.description.find("height=1 m mass=30 kg"), std::string::npos) << reference.description;
 }
 
 }  // namespace
