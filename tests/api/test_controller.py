@@ -236,17 +236,24 @@ class ControllerWithAToken(unittest.TestCase):
 
 
 class ControllerWhenTheServerStops(unittest.TestCase):
+    @staticmethod
+    def stop_time(server):
+        started = time.monotonic()
+        status = server.stop()
+        return status, time.monotonic() - started
+
     def test_a_silent_lock_step_controller_does_not_hold_the_server_up(self):
+        status, alone = self.stop_time(Server().start())  # how long a stop takes here, with no controller
+        self.assertEqual(status, 0)
         server = Server().start()
         c = Controller(server)
         self.assertEqual(c.hello(timing="lock-step")["type"], "welcome")
         c.receive("readings")  # and never answered: the Director waits in the exchange
-        started = time.monotonic()
-        self.assertEqual(server.stop(), 0)
-        # Before the lock-step timeout would have let it go: the stop releases the controller
-        # first (without that, the loop's join waits the whole timeout). The stop takes a few
-        # tenths of a second otherwise.
-        self.assertLess(time.monotonic() - started, LOCK_STEP_TIMEOUT)
+        status, held = self.stop_time(server)
+        self.assertEqual(status, 0)
+        # The stop releases the controller first: without that, the loop's join would wait out the
+        # rest of the lock-step timeout on top of a stop's own time.
+        self.assertLess(held, alone + 0.5 * LOCK_STEP_TIMEOUT, (held, alone))
         c.ws.sock.close()
 
 
