@@ -214,12 +214,20 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
   } catch (const ParameterError& e) {
     return refuse(client, e.field(), e.what());
   }
-  auto link = std::make_shared<ControllerLink>(context_.robot.model, settings, [this, c = &client](std::string text) {
-    loop_.post([this, c, text = shared(std::move(text))] {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (in_charge_ == c) c->send({text});
-    });
-  });
+  // What the link sends goes to this client while this charge lasts: a later client at the same
+  // address, after this one left, has a charge of its own.
+  unsigned long charge = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    charge = ++charges_;
+  }
+  auto link =
+      std::make_shared<ControllerLink>(context_.robot.model, settings, [this, c = &client, charge](std::string text) {
+        loop_.post([this, c, charge, text = shared(std::move(text))] {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (in_charge_ == c && charges_ == charge && link_) c->send({text});
+        });
+      });
   Command take;
   take.kind = Command::take_control;
   take.controller = link;

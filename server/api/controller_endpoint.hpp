@@ -55,6 +55,7 @@ class ControllerEndpoint : public http::StreamService {
   std::mutex mutex_;                         // guards the two below (release_all comes from any thread)
   http::StreamClient* in_charge_ = nullptr;  // the client holding the one place, hello'd or not yet
   std::shared_ptr<ControllerLink> link_;     // its link once its hello was taken
+  unsigned long charges_ = 0;                // hellos taken since the start: the current charge's number
 };
 
 }  // namespace bopbop::api
