@@ -136,7 +136,7 @@ struct Director::Impl {
   long cycles_per_instant = 1;  // motion cycles between two control instants
   bool fall_told = false;       // the controller knows the walk has stopped
 
-  // The mismatched robot simulated (Command::mismatch), and the one a fall in progress turns,
+  // The mismatched robot simulated (Command::set_mismatch), and the one a fall in progress turns,
   // which must live until the fall is over (the next reset or restart).
   std::shared_ptr<const Model> simulated, toppling;
   std::shared_ptr<const ModelMismatch> mismatch;
