@@ -16,6 +16,10 @@ using nlohmann::json;
 
 namespace {
 
+constexpr const char* kTokenNeeded =
+    "taking charge needs the server's access token: connect to /controller?token=TOKEN (or send Authorization: "
+    "Bearer TOKEN)";
+
 std::shared_ptr<const std::string> shared(std::string text) {
   return std::make_shared<const std::string>(std::move(text));
 }
@@ -155,37 +159,35 @@ void ControllerEndpoint::release_all(const std::string& reason) {
   if (link_) link_->release(reason);
 }
 
-void ControllerEndpoint::open(http::StreamClient& client) {
+bool ControllerEndpoint::authorized(const http::StreamClient& client) const {
   const http::ClientHandshake& handshake = client.handshake();
-  if (!http::authorized(access_, http::websocket_credential(handshake.authorization, handshake.query)))
-    return refuse(client, "token",
-                  "taking charge needs the server's access token: connect to /controller?token=TOKEN (or send "
-                  "Authorization: Bearer TOKEN)");
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (in_charge_) {
-    client.send(
-        {shared(json{{"type", "refused"}, {"field", ""}, {"reason", "another controller is in charge"}}.dump())});
-    return;
-  }
-  in_charge_ = &client;
+  return http::authorized(access_, http::websocket_credential(handshake.authorization, handshake.query));
 }
 
+void ControllerEndpoint::open(http::StreamClient& client) {
+  if (!authorized(client)) tell(client, "token", kTokenNeeded);  // at once: its hello will be refused
+}
+
+// The place is taken by a hello, not by connecting: a client that connects and says nothing
+// holds nothing.
 void ControllerEndpoint::receive(http::StreamClient& client, std::string_view message, bool binary) {
+  const json parsed = binary ? json() : json::parse(message.begin(), message.end(), nullptr, false);
+  const bool well_formed = !binary && !parsed.is_discarded() && parsed.is_object() && parsed.contains("type");
+  bool mine = false, free = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (in_charge_ != &client) {
-      client.send(
-          {shared(json{{"type", "refused"}, {"field", ""}, {"reason", "this client is not in charge"}}.dump())});
-      return;
-    }
+    mine = in_charge_ == &client;
+    free = in_charge_ == nullptr;
   }
-  const json parsed = binary ? json() : json::parse(message.begin(), message.end(), nullptr, false);
-  if (binary || parsed.is_discarded() || !parsed.is_object() || !parsed.contains("type"))
-    return refuse(client, "", "a controller's message is one JSON object with a \"type\" (hello or torques)");
-  if (!link_) {
-    if (parsed["type"] != "hello") return refuse(client, "type", "the first message must be a hello");
+  if (!mine) {
+    if (!well_formed || parsed["type"] != "hello")
+      return tell(client, "", "this client is not in charge: send a hello");
+    if (!authorized(client)) return tell(client, "token", kTokenNeeded);
+    if (!free) return tell(client, "", "another controller is in charge");
     return hello(client, parsed);
   }
+  if (!well_formed)
+    return refuse(client, "", "a controller's message is one JSON object with a \"type\" (hello or torques)");
   if (parsed["type"] != "torques") return refuse(client, "type", "after the hello, a controller sends torques");
   if (!parsed.contains("seq") || !parsed["seq"].is_number_integer())
     return refuse(client, "seq", "torques need the seq of the readings they answer");
@@ -235,14 +237,15 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
   try {
     context_.live.post(std::move(take));
   } catch (const ParameterError& e) {
-    return refuse(client, e.field(), e.what());
+    return tell(client, e.field(), e.what());
   } catch (const std::exception& e) {
-    return refuse(client, "", e.what());
+    return tell(client, "", e.what());
   }
   json joints = json::array();
   for (const Joint& joint : context_.robot.model.joints) joints.push_back(joint.name);
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    in_charge_ = &client;
     link_ = link;
   }
   client.send({shared(json{
@@ -257,10 +260,14 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
       {"joints", joints}}.dump())});
 }
 
-// The client loses its place (the built-in control takes charge again) and is told why; it may
-// close, or stay and be ignored. Streams' thread.
-void ControllerEndpoint::refuse(http::StreamClient& client, const std::string& field, const std::string& reason) {
+void ControllerEndpoint::tell(http::StreamClient& client, const std::string& field, const std::string& reason) {
   client.send({shared(json{{"type", "refused"}, {"field", field}, {"reason", reason}}.dump())});
+}
+
+// The client in charge loses its place (the built-in control takes charge again) and is told why;
+// it may close, or stay and say hello again. Streams' thread.
+void ControllerEndpoint::refuse(http::StreamClient& client, const std::string& field, const std::string& reason) {
+  tell(client, field, reason);
   std::lock_guard<std::mutex> lock(mutex_);
   if (in_charge_ != &client) return;
   if (link_) link_->release("the controller was refused: " + reason);

@@ -45,7 +45,11 @@ class ControllerEndpoint : public http::StreamService {
   http::StreamCounters& counters() override { return counters_; }
 
  private:
+  bool authorized(const http::StreamClient& client) const;
   void hello(http::StreamClient& client, const nlohmann::json& message);
+  /// A refused message, which changes nothing (a client not in charge).
+  void tell(http::StreamClient& client, const std::string& field, const std::string& reason);
+  /// The same, and the client in charge loses its place.
   void refuse(http::StreamClient& client, const std::string& field, const std::string& reason);
 
   ApiContext& context_;
@@ -53,7 +57,7 @@ class ControllerEndpoint : public http::StreamService {
   http::StreamLoop& loop_;
   http::StreamCounters& counters_;
   std::mutex mutex_;                         // guards the two below (release_all comes from any thread)
-  http::StreamClient* in_charge_ = nullptr;  // the client holding the one place, hello'd or not yet
+  http::StreamClient* in_charge_ = nullptr;  // the client whose hello took the one place
   std::shared_ptr<ControllerLink> link_;     // its link once its hello was taken
   unsigned long charges_ = 0;                // hellos taken since the start: the current charge's number
 };

@@ -93,13 +93,15 @@ class ExternalController(ServerTestCase):
         self.assertEqual(frames[-1]["controller"], "built-in")
         viewer.close()
 
-    def test_one_controller_at_a_time(self):
+    def test_one_controller_at_a_time_and_the_place_is_taken_by_a_hello(self):
+        silent = Controller(self.server)  # connected, says nothing: holds nothing
         first = Controller(self.server)
         self.assertEqual(first.hello()["type"], "welcome")
         second = Controller(self.server)
-        refused = second.receive()
+        refused = second.hello()
         self.assertEqual(refused["type"], "refused")
         self.assertIn("another controller is in charge", refused["reason"])
+        silent.close()
         first.answer(first.receive("readings"))
         self.assertEqual(first.receive("readings")["type"], "readings")  # the first one stays in charge
         second.close()
