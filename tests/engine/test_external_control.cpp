@@ -184,25 +184,35 @@ TEST(ExternalControl, MissesAreCountedAndHoldTheLastAnswerOrHandBackAsAsked) {
   }
 }
 
+// A damping of the waist's measured rate errors, added to the built-in control: its torques follow
+// the noise, so another draw would walk another run. (A computed-torque controller on noisy
+// encoders is no test of repeatability: w^2 H e turns 0.5 mrad into tens of N m, and the walk's
+// first instant at the heel then falls or not with the last bit of the compiler's arithmetic.)
+ControllerAnswer damping_law(const SensorReadings& r) {
+  VecA added = VecA::Zero();
+  for (int j : {waist_pitch, waist_roll}) added[j] = 0.5 * (r.reference_qd[j] - r.qd[j]);  // N m s/rad
+  return torques(added);
+}
+
 TEST(ExternalControl, TheSameSeedGivesTheSameRunAndAResetRepeatsIt) {
   ControllerSettings settings;
-  settings.feedback = false;
   settings.noise.encoder_angle = 0.0005;
   settings.noise.encoder_rate = 0.01;
   settings.noise.imu_rate = 0.01;
   settings.noise.seed = 7;
   const auto run = [&](Director& director, const std::shared_ptr<FunctionPort>& port) {
     director.post(take_control(port, settings));
-    walk_for(director, 1.5);
+    EXPECT_FALSE(walk_for(director, 1.5).tipping) << director.status().tipping_reason;
     return port->sent;
   };
   Director a(robot(), gait_at_motion_rate()), b(robot(), gait_at_motion_rate());
-  const auto first = run(a, std::make_shared<FunctionPort>(pd_law));
-  const auto second = run(b, std::make_shared<FunctionPort>(pd_law));
+  const auto first = run(a, std::make_shared<FunctionPort>(damping_law));
+  const auto second = run(b, std::make_shared<FunctionPort>(damping_law));
+  ASSERT_GE(first.size(), 290u);  // 1.5 s at 200 Hz
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t k = 0; k < first.size(); ++k) ASSERT_EQ(first[k].q, second[k].q) << k;
   EXPECT_NE(first[10].q, first[10].reference_q);  // noise there is
-  auto port = std::make_shared<FunctionPort>(pd_law);
+  auto port = std::make_shared<FunctionPort>(damping_law);
   a.post(take_control(port, settings));
   Command reset;
   reset.kind = Command::reset;
