@@ -370,7 +370,10 @@ describe('the timeline', () => {
     await page.locator('#push-y').fill('5');
     await page.locator('#push').click();
     await until(async () => (await timeline()).marks.some((m) => m.kind === 'push'), { message: 'a push mark' });
-    // A push by another client (here over REST) is marked too: the frames carry it.
+    // A push by another client (here over REST) is marked too: the frames carry it. It waits for
+    // the first push's 0.1 s to end: a push given while one acts replaces it, one mark for both.
+    const first = (await timeline()).marks.find((m) => m.kind === 'push');
+    await page.waitForFunction((t) => globalThis.bopbop.timeline().time > t + 0.2, first.time, { polling: 50 });
     assert.equal((await api(server, 'POST', '/api/sim/push', { force: [0, -5, 0], duration: 0.1 })).status, 200);
     await until(async () => (await timeline()).marks.filter((m) => m.kind === 'push').length >= 2, { message: 'a second push mark' });
     await page.waitForTimeout(1000);
