@@ -262,8 +262,9 @@ class Rest(ServerTestCase):
         error = self.assertError(self.server.json("PUT", "/api/gait", INFEASIBLE), 422, "infeasible")
         self.assertIn("periodic", error["message"])
         _, after = self.server.json("GET", "/api/gait")
-        self.assertEqual(after["gait"], before["gait"])
-        self.assertEqual(after["pending"], before["pending"])
+        # The gait the walk is heading for is unchanged: the one pending, else the one walked. (The
+        # walked one alone may move on meanwhile, through the steps of an earlier test's change.)
+        self.assertEqual((after["pending"] or after)["gait"], (before["pending"] or before)["gait"])
         time.sleep(0.3)
         _, sim_after = self.server.json("GET", "/api/sim")
         if not sim_before["paused"]:
