@@ -337,6 +337,16 @@ void Director::Impl::publish() {
   s.mismatch = mismatch;
 }
 
+Command set_mismatch_command(const Model& model, const ModelMismatch& mismatch) {
+  Command c;
+  c.kind = Command::set_mismatch;
+  if (!mismatch.empty()) {
+    c.simulated = std::make_shared<const Model>(mismatched(model, mismatch));
+    c.mismatch = std::make_shared<const ModelMismatch>(mismatch);
+  }
+  return c;
+}
+
 Director::Director(const Robot& robot, std::shared_ptr<const Solution> gait, DirectorRates rates, Control control,
                    const Model* simulated)
     : impl_(std::make_unique<Impl>(robot, std::move(gait), rates, control, simulated)) {}

@@ -135,6 +135,11 @@ struct SimStatus {
   std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
 };
 
+/// The set_mismatch command for a robot that differs from `model` as `mismatch` says (empty: the
+/// model itself), its robot made here, off the Director's loop.
+/// @throws ParameterError as mismatched() does, naming the entry's field.
+Command set_mismatch_command(const Model& model, const ModelMismatch& mismatch);
+
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.
 constexpr std::size_t kMailboxCapacity = 1024;
 

@@ -189,14 +189,8 @@ class PyWalk {
   }
 
   void set_mismatch(const py::object& mismatch) {
-    Command c;
-    c.kind = Command::set_mismatch;
     const ModelMismatch m = mismatch.is_none() ? ModelMismatch{} : mismatch_from_json(to_json(mismatch));
-    if (!m.empty()) {
-      c.simulated = std::make_shared<const Model>(mismatched(model_.robot->model, m));
-      c.mismatch = std::make_shared<const ModelMismatch>(m);
-    }
-    post(c);
+    post(set_mismatch_command(model_.robot->model, m));
   }
 
   void post(Command command) {

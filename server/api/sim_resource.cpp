@@ -2,7 +2,6 @@
 #include "request_fields.hpp"
 #include "resources.hpp"
 
-#include "engine/model_mismatch.hpp"
 #include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -85,16 +84,8 @@ std::vector<Command> sim_commands(const json& body, const Model& model) {
     speed.speed_factor = number_in(body.at("speed"), "speed", kSpeedFactor, "");
     commands.push_back(speed);
   }
-  if (body.contains("mismatch")) {  // ParameterError naming mismatch[i].field for a bad one
-    Command change;
-    change.kind = Command::set_mismatch;
-    const ModelMismatch mismatch = mismatch_from_json(body.at("mismatch"));
-    if (!mismatch.empty()) {
-      change.simulated = std::make_shared<const Model>(mismatched(model, mismatch));
-      change.mismatch = std::make_shared<const ModelMismatch>(mismatch);
-    }
-    commands.push_back(change);
-  }
+  if (body.contains("mismatch"))  // ParameterError naming mismatch[i].field for a bad one
+    commands.push_back(set_mismatch_command(model, mismatch_from_json(body.at("mismatch"))));
   if (body.contains("paused")) {
     Command pause;
     pause.kind = body.at("paused").get<bool>() ? Command::pause : Command::resume;

@@ -116,15 +116,7 @@ Snapshot snapshot_of(Director& director) {
   return future.get();
 }
 
-Command set_mismatch(const ModelMismatch& mismatch) {
-  Command c;
-  c.kind = Command::set_mismatch;
-  if (!mismatch.empty()) {
-    c.simulated = std::make_shared<const Model>(mismatched(model(), mismatch));
-    c.mismatch = std::make_shared<const ModelMismatch>(mismatch);
-  }
-  return c;
-}
+Command set_mismatch(const ModelMismatch& mismatch) { return set_mismatch_command(model(), mismatch); }
 
 TEST(ModelMismatch, SetOnTheLiveWalkTheNextCyclesObeyTheNewRobotsDynamicsAndNoneGoesBack) {
   Director director(test_support::robot(), test_support::reference_gait());
