@@ -6,6 +6,8 @@
 // function call in a test) is the port's business: nothing here knows a network or a clock.
 #include "sensors.hpp"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 namespace bopbop {
@@ -24,6 +26,11 @@ enum class OnMiss {
 /// Torques an external controller may add, per joint (N m): more is refused, and the walk falls
 /// back to the built-in control.
 constexpr double kMaxControllerTorque = 500.0;  // N m
+
+/// A controller's torques from {joint name: N m}, joints left out 0 (actuated order).
+/// @throws ParameterError naming "torque" (not an object) or "torque.<name>": no such joint, or not
+///   a number within ±kMaxControllerTorque.
+VecA controller_torques_from_json(const nlohmann::json& torque);
 
 /// What a controller asks for when it takes charge.
 struct ControllerSettings {

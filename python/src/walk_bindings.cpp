@@ -84,31 +84,15 @@ py::dict readings_dict(const SensorReadings& r) {
                   py::arg("sole") = sole, py::arg("imu") = imu, py::arg("reference") = reference);
 }
 
-// A controller's answer: 8 numbers in the actuated order, or {joint name: N m}; each finite and
-// within kMaxControllerTorque. @throws ParameterError naming the joint.
+// A controller's answer: 8 numbers in the actuated order, or {joint name: N m}, each within
+// kMaxControllerTorque (controller_torques_from_json). @throws ParameterError naming the joint.
 VecA torques_of(const py::handle& answer) {
-  VecA added = VecA::Zero();
-  const auto put = [&added](int j, const py::handle& value) {
-    const double t = value.cast<double>();
-    if (!std::isfinite(t) || std::abs(t) > kMaxControllerTorque)
-      throw ParameterError(std::string("torque.") + kActuatedNames[j],
-                           std::string("torque.") + kActuatedNames[j] + " must be a number from -500 to 500 N m, got " +
-                               std::to_string(t));
-    added[j] = t;
-  };
-  if (py::isinstance<py::dict>(answer)) {
-    for (const auto& [key, value] : answer.cast<py::dict>()) {
-      const std::string name = py::str(key);
-      const auto at = std::find(kActuatedNames.begin(), kActuatedNames.end(), name);
-      if (at == kActuatedNames.end()) throw ParameterError("torque." + name, "no joint " + name);
-      put(static_cast<int>(at - kActuatedNames.begin()), value);
-    }
-    return added;
-  }
+  if (py::isinstance<py::dict>(answer)) return controller_torques_from_json(to_json(answer));
   const py::sequence values = answer.cast<py::sequence>();
   if (values.size() != kActuated) throw ParameterError("torque", "torque must be 8 numbers or {joint: N m}");
-  for (int j = 0; j < kActuated; ++j) put(j, values[j]);
-  return added;
+  nlohmann::json by_name = nlohmann::json::object();
+  for (int j = 0; j < kActuated; ++j) by_name[kActuatedNames[j]] = to_json(values[j]);
+  return controller_torques_from_json(by_name);
 }
 
 // A controller in this process, in lock-step: each instant calls it with the GIL taken. What it

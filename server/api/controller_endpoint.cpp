@@ -6,7 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <condition_variable>
 #include <optional>
 
@@ -191,20 +190,11 @@ void ControllerEndpoint::receive(http::StreamClient& client, std::string_view me
   if (parsed["type"] != "torques") return refuse(client, "type", "after the hello, a controller sends torques");
   if (!parsed.contains("seq") || !parsed["seq"].is_number_integer())
     return refuse(client, "seq", "torques need the seq of the readings they answer");
-  const json& torque = parsed.contains("torque") ? parsed["torque"] : json::object();
-  if (!torque.is_object()) return refuse(client, "torque", "torque must be an object of joint names to N m");
-  VecA added = VecA::Zero();
-  for (const auto& [name, value] : torque.items()) {
-    int joint = -1;
-    for (int j = 0; j < kActuated; ++j)
-      if (context_.robot.model.joints[j].name == name) joint = j;
-    if (joint < 0) return refuse(client, "torque." + name, "no joint " + name + " (the eight are in the welcome)");
-    if (!value.is_number() || !std::isfinite(value.get<double>()) ||
-        std::abs(value.get<double>()) > kMaxControllerTorque)
-      return refuse(client, "torque." + name,
-                    "torque." + name + " must be a number from -" + std::to_string(int(kMaxControllerTorque)) + " to " +
-                        std::to_string(int(kMaxControllerTorque)) + " N m, got " + value.dump());
-    added[joint] = value.get<double>();
+  VecA added;
+  try {
+    added = controller_torques_from_json(parsed.contains("torque") ? parsed["torque"] : json::object());
+  } catch (const ParameterError& e) {
+    return refuse(client, e.field(), e.what());
   }
   link_->deliver(parsed["seq"].get<long>(), added);
 }
