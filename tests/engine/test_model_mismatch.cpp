@@ -6,8 +6,8 @@
 #include "engine/dynamics.hpp"
 #include "engine/model_mismatch.hpp"
 #include "engine/motion_coordinator.hpp"
-#include "engine/newton_euler.hpp"
 #include "engine/solution_io.hpp"
+#include "newton_euler_of_walk.hpp"
 #include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
@@ -34,20 +34,10 @@ std::string refused_field(const ModelMismatch& mismatch) {
   return "";
 }
 
-// The actuated torques the Newton-Euler pass finds for the coordinator's current state on `body`
-// (the support foot held at the coordinator's floor angles, its pseudo-joints still).
+// The actuated torques the Newton-Euler pass finds for the coordinator's current state on `body`.
 VecA torques_on(const Model& body, const MotionCoordinator& mc) {
-  const SupportTree& tree = body.support_tree(mc.support());
-  VecN q = VecN::Zero(), qd = VecN::Zero(), qdd = VecN::Zero();
-  q[floor_roll] = mc.floor_angles()[0];
-  q[floor_pitch] = mc.floor_angles()[1];
-  for (int j = 0; j < kActuated; ++j) {
-    q[tree.dof_of[j]] = mc.q()[j];
-    qd[tree.dof_of[j]] = mc.qd()[j];
-    qdd[tree.dof_of[j]] = mc.qdd()[j];
-  }
   NewtonEulerData ne;
-  return actuated(tree, inverse_dynamics(tree, q, qd, qdd, ne));
+  return actuated(body.support_tree(mc.support()), test_support::newton_euler_of_walk(body, mc, ne));
 }
 
 TEST(ModelMismatch, ChangesTheNamedLinksMassPropertiesAndTheTotal) {

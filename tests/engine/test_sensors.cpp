@@ -2,8 +2,8 @@
 // independent formulations (the centre of pressure and the normal force from the Newton-Euler
 // pass's floor wrench, the IMU's rate from the trunk's orientation one motion cycle later); with
 // noise, the spread, bias and quantisation stated, and the same numbers again for the same seed.
-#include "engine/newton_euler.hpp"
 #include "engine/sensors.hpp"
+#include "newton_euler_of_walk.hpp"
 #include "reference_robot.hpp"
 
 #include <gtest/gtest.h>
@@ -18,17 +18,8 @@ using test_support::model;
 
 // The floor's wrench the Newton-Euler pass finds for the coordinator's state and accelerations.
 Vec6 newton_euler_floor_wrench(const MotionCoordinator& mc) {
-  const SupportTree& tree = model().support_tree(mc.support());
-  VecTree q = VecTree::Zero(), qd = VecTree::Zero(), qdd = VecTree::Zero();
-  q[floor_roll] = mc.floor_angles()[0];
-  q[floor_pitch] = mc.floor_angles()[1];
-  for (int j = 0; j < kActuated; ++j) {
-    q[tree.dof_of[j]] = mc.q()[j];
-    qd[tree.dof_of[j]] = mc.qd()[j];
-    qdd[tree.dof_of[j]] = mc.qdd()[j];
-  }
   NewtonEulerData ne;
-  inverse_dynamics(tree, q, qd, qdd, ne);
+  test_support::newton_euler_of_walk(model(), mc, ne);
   return ne.floor_wrench;
 }
 
