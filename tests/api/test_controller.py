@@ -48,6 +48,16 @@ class Controller:
 
 
 class ExternalController(ServerTestCase):
+    def setUp(self):
+        # Run last, after each controller's close: a test that fails part way leaves the built-in
+        # control in charge for the next one.
+        self.addCleanup(self.wait_for_built_in)
+
+    def controller(self):
+        c = Controller(self.server)
+        self.addCleanup(c.close)
+        return c
+
     def sim(self):
         return self.server.json("GET", "/api/sim")[1]
 
@@ -63,7 +73,7 @@ class ExternalController(ServerTestCase):
 
     def test_lock_step_readings_come_every_control_period_and_answers_are_counted(self):
         viewer = self.server.websocket()
-        c = Controller(self.server)
+        c = self.controller()
         welcome = c.hello(rate=250, timing="lock-step")
         self.assertEqual(welcome["type"], "welcome", welcome)
         self.assertEqual(welcome["joints"], JOINTS)
@@ -94,10 +104,10 @@ class ExternalController(ServerTestCase):
         viewer.close()
 
     def test_one_controller_at_a_time_and_the_place_is_taken_by_a_hello(self):
-        silent = Controller(self.server)  # connected, says nothing: holds nothing
-        first = Controller(self.server)
+        silent = self.controller()  # connected, says nothing: holds nothing
+        first = self.controller()
         self.assertEqual(first.hello()["type"], "welcome")
-        second = Controller(self.server)
+        second = self.controller()
         refused = second.hello()
         self.assertEqual(refused["type"], "refused")
         self.assertIn("another controller is in charge", refused["reason"])
@@ -118,7 +128,7 @@ class ExternalController(ServerTestCase):
                  ('{"type": "hello"}', "type", "torques")]
         for text, field, words in cases:
             with self.subTest(text=text):
-                c = Controller(self.server)
+                c = self.controller()
                 self.assertEqual(c.hello()["type"], "welcome")
                 r = c.receive("readings")
                 c.send(text % r["seq"] if "%d" in text else text)
@@ -134,7 +144,7 @@ class ExternalController(ServerTestCase):
                                 ({"noise": {"cop": -1}}, "noise.cop"), ({"noise": {"gps": 1}}, "noise.gps"),
                                 ({"feedback": "no"}, "feedback")):
             with self.subTest(settings=settings):
-                c = Controller(self.server)
+                c = self.controller()
                 refused = c.hello(**settings)
                 self.assertEqual(refused["type"], "refused")
                 self.assertEqual(refused["field"], field)
@@ -142,7 +152,7 @@ class ExternalController(ServerTestCase):
                 c.close()
 
     def test_real_time_deadlines_missed_are_counted_and_the_walk_goes_on(self):
-        c = Controller(self.server)
+        c = self.controller()
         self.assertEqual(c.hello(rate=200, timing="real-time", on_miss="built-in")["type"], "welcome")
         c.ws.messages(1.0)  # readings, never answered
         status = self.sim()
@@ -154,7 +164,7 @@ class ExternalController(ServerTestCase):
 
     def test_the_same_seed_reads_the_same_noise_after_a_reset(self):
         def run():
-            c = Controller(self.server)
+            c = self.controller()
             welcome = c.hello(rate=100, noise={"encoder_angle": 0.001, "cop": 0.002, "imu_rate": 0.05, "seed": 42})
             self.assertEqual(welcome["noise"]["seed"], 42)
             # The reset is answered once the Director takes it, which in lock-step waits for this
@@ -179,13 +189,19 @@ class ExternalController(ServerTestCase):
         self.assertNotEqual(first[5][1], first[5][1] | {"right_knee_pitch": 0})  # noise is in them
 
     def test_a_fall_is_told_to_the_controller(self):
-        c = Controller(self.server)
+        c = self.controller()
         self.assertEqual(c.hello(rate=100, timing="real-time")["type"], "welcome")
         status, _ = self.server.json("POST", "/api/sim/push", {"force": [400, 0, 0], "duration": 0.5})
         self.assertEqual(status, 200)  # real time: the walk goes on unanswered, so this is not held up
         fell = c.receive("fell")
         self.assertEqual(fell["type"], "fell")
-        self.assertEqual(fell["reason"], self.sim()["tipping_reason"])
+        # The status is published once a display tick, after the tick whose instant told the fall.
+        for _ in range(100):
+            reason = self.sim()["tipping_reason"]
+            if reason:
+                break
+            time.sleep(0.05)
+        self.assertEqual(fell["reason"], reason)
         c.close()
         self.assertEqual(self.server.json("POST", "/api/sim/reset")[0], 200)
         self.wait_for_built_in()
@@ -206,7 +222,7 @@ class ExternalController(ServerTestCase):
         self.wait_for_built_in()
         status, sim = self.server.json("GET", "/api/sim")
         self.assertEqual((status, sim["walk"]), (200, "walking"))
-        c = Controller(self.server)  # and the place is free for the next one
+        c = self.controller()  # and the place is free for the next one
         self.assertEqual(c.hello()["type"], "welcome")
         c.answer(c.receive("readings"))
         c.close()
