@@ -115,8 +115,11 @@ Robot make_robot(const std::string& models_dir, const BodyParameters& body) {
 }
 
 Robot robot_from_urdf(const std::string& models_dir, const std::string& urdf_path) {
-  std::string urdf = read_model_file(urdf_path);
-  Model model = model_from_urdf(urdf, urdf_path);
+  return robot_from_urdf_text(models_dir, read_model_file(urdf_path), urdf_path);
+}
+
+Robot robot_from_urdf_text(const std::string& models_dir, std::string urdf, const std::string& source) {
+  Model model = model_from_urdf(urdf, source);
   return Robot{std::move(model), load_human_gait(models_dir + "/" + kHumanGaitFile), std::move(urdf)};
 }
 

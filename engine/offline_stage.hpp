@@ -28,6 +28,8 @@ Robot make_robot(const std::string& models_dir, const BodyParameters& body);
 /// models_dir/kHumanGaitFile.
 /// @throws ModelError naming the file and the link or joint at fault, as load_model().
 Robot robot_from_urdf(const std::string& models_dir, const std::string& urdf_path);
+/// The same for a URDF's text (an upload), `source` naming it in errors.
+Robot robot_from_urdf_text(const std::string& models_dir, std::string urdf, const std::string& source);
 
 /// How solve_gait() samples its result and where it starts.
 struct SolveOptions {

@@ -39,7 +39,7 @@ add_library(bopbop_api STATIC
   api/optimizations_resource.cpp api/frame_json.cpp api/json_appender.cpp api/live_simulation.cpp api/preset_store.cpp
   api/preview_clients.cpp api/job_table.cpp api/sweep_jobs.cpp api/optimization_jobs.cpp api/foxglove_channels.cpp
   api/foxglove_messages.cpp api/foxglove_parameters.cpp api/foxglove_server.cpp api/controller_endpoint.cpp api/durable_files.cpp
-  api/walk_recorder.cpp api/recording_files.cpp api/recording_store.cpp api/recordings_resource.cpp)
+  api/walk_recorder.cpp api/recording_files.cpp api/recording_store.cpp api/recordings_resource.cpp api/current_body.cpp api/body_resource.cpp)
 target_include_directories(bopbop_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bopbop_api PUBLIC bopbop_engine bopbop_http bopbop_study bopbop_record PRIVATE bopbop_warnings)
 target_compile_definitions(bopbop_api PRIVATE BOPBOP_VERSION="${PROJECT_VERSION}")

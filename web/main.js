@@ -14,6 +14,7 @@ import { bindShortcuts } from './keyboard.js';
 import { FrameHistory, PARTS } from './history.js';
 import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
+import { BodyControls } from './body.js';
 import { ModelErrorControls } from './model_error.js';
 import { LivePlots } from './plots.js';
 import { Presets } from './presets.js';
@@ -251,6 +252,7 @@ class Controls {
     this.recordings = new Recordings($('recordings'), $('scene'), (recording, name) => this.onReplay(recording, name));
     this.sim = new SimControls($('sim'), openapi);
     this.modelError = new ModelErrorControls($('model-error'), model);
+    this.body = new BodyControls($('body'));
     this.fall = new FallNotice($('tipping'), () => this.sim.reset());
     this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));
     this.sweep = new Sweep($('sweep-form'), $('plot-sweep'), $('pen-paths'), openapi);
@@ -341,11 +343,16 @@ function markGait(history, message) {
 }
 
 // The stream's messages to the view and the controls.
-function wireStream({ client, session }, view, controls, timeline) {
+function wireStream({ client, session }, view, controls, timeline, model) {
   client
     // A restarted server's walk starts over, and its presets may differ. Either way the gait may
-    // have changed while the page was away.
+    // have changed while the page was away. Another body is another robot to draw: the page
+    // loads again for it.
     .on('hello', (hello) => {
+      if (hello.body !== model.revision) {
+        window.location.reload();
+        return;
+      }
       if (session.restartedBy(hello)) {
         view.clear();
         timeline.clearLive();
@@ -429,7 +436,7 @@ async function start() {
   diagnostics.drawnPose = () => view.drawnPose();
   // frames: `state` messages, replayed as a recording is (docs/web.md, "The timeline").
   diagnostics.replayFrames = (frames, about) => timeline.replay(historyOf(model, { states: frames, events: [] }), about);
-  wireStream(stream, view, controls, timeline);
+  wireStream(stream, view, controls, timeline, model);
   metrics.mark('built');
   bindKeys(view, controls, timeline);
 }

@@ -6,9 +6,11 @@ import { confirmAction } from './confirm.js';
 import { runInCard } from './errors.js';
 
 export class Presets {
-  constructor(section, gaitControls) {
+  // reloadPage: what a change of body does to the page (it loads again to draw the new body).
+  constructor(section, gaitControls, reloadPage = () => window.location.reload()) {
     this.section = section;
     this.gait = gaitControls;
+    this.reloadPage = reloadPage;
     this.select = section.querySelector('#preset-select');
     this.name = section.querySelector('#preset-name');
     this.status = section.querySelector('#preset-status');
@@ -46,9 +48,18 @@ export class Presets {
     return `/api/presets/${encodeURIComponent(name)}`;
   }
 
+  // A preset saved on another body walks on that body (asked first: the walk starts again, and the
+  // page loads again to draw it); one saved on this body fills the gait form.
   async load() {
     if (!this.select.value) return;
-    const { name, gait } = await api.get(this.path(this.select.value));
+    const { name, gait, body, same_body: sameBody } = await api.get(this.path(this.select.value));
+    if (!sameBody) {
+      const which = body?.parameters ? `${body.parameters.height} m, ${body.parameters.mass} kg` : 'its own URDF';
+      if (!(await confirmAction(`Preset ${name} was saved on another body (${which}). Walk it on that body?`, 'Change body'))) return;
+      await api.put('/api/body', { ...(body ?? { parameters: {} }), gait });
+      this.reloadPage();
+      return;
+    }
     this.gait.fill(gait);
     this.gait.dirty = true;  // loaded, not walked: Apply walks it
     this.gait.setStatus(`Preset ${name} loaded into the form: Apply to walk it.`, 'warn');

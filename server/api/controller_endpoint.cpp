@@ -155,7 +155,16 @@ ControllerEndpoint::~ControllerEndpoint() = default;
 
 void ControllerEndpoint::release_all(const std::string& reason) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (link_) link_->release(reason);
+  if (!link_) return;
+  link_->release(reason);
+  // The client is told on the streams' thread, and its place freed, if it still holds this charge.
+  loop_.post([this, reason, link = link_] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (link_ != link || !in_charge_) return;
+    tell(*in_charge_, "", reason);
+    link_.reset();
+    in_charge_ = nullptr;
+  });
 }
 
 bool ControllerEndpoint::authorized(const http::StreamClient& client) const {
@@ -213,13 +222,13 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
     std::lock_guard<std::mutex> lock(mutex_);
     charge = ++charges_;
   }
-  auto link =
-      std::make_shared<ControllerLink>(context_.robot.model, settings, [this, c = &client, charge](std::string text) {
-        loop_.post([this, c, charge, text = shared(std::move(text))] {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (in_charge_ == c && charges_ == charge && link_) c->send({text});
-        });
-      });
+  const std::shared_ptr<const Robot> robot = context_.live.robot();
+  auto link = std::make_shared<ControllerLink>(robot->model, settings, [this, c = &client, charge](std::string text) {
+    loop_.post([this, c, charge, text = shared(std::move(text))] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (in_charge_ == c && charges_ == charge && link_) c->send({text});
+    });
+  });
   Command take;
   take.kind = Command::take_control;
   take.controller = link;
@@ -232,7 +241,7 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
     return tell(client, "", e.what());
   }
   json joints = json::array();
-  for (const Joint& joint : context_.robot.model.joints) joints.push_back(joint.name);
+  for (const Joint& joint : robot->model.joints) joints.push_back(joint.name);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     in_charge_ = &client;

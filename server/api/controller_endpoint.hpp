@@ -35,8 +35,9 @@ class ControllerEndpoint : public http::StreamService {
                      http::StreamCounters& counters);
   ~ControllerEndpoint() override;
 
-  /// Any thread: the controller in charge, if any, is let go for `reason` (the server stopping),
-  /// which wakes a Director waiting for its answer.
+  /// Any thread: the controller in charge, if any, is let go for `reason` (the server stopping, a
+  /// change of body), which wakes a Director waiting for its answer; the client is told so in a
+  /// refused message, and may say hello again.
   void release_all(const std::string& reason);
 
   void open(http::StreamClient& client) override;

@@ -66,18 +66,31 @@ const char* refusal(http::ChannelHub::Subscribed result) {
 }  // namespace
 
 FoxgloveServer::FoxgloveServer(ApiContext& context, const http::AccessPolicy& access, http::StreamLoop& loop,
-                               http::StreamCounters& counters, const std::string& urdf)
+                               http::StreamCounters& counters)
     : context_(context),
       access_(access),
       loop_(loop),
       hub_(loop, kChannelCount),
       server_info_(shared(server_info(context))),
-      advertise_(shared(advertise(context.robot.model))),
+      advertise_(shared(advertise(context.live.robot()->model))),
       counters_(counters),
-      writer_(context.robot.model),
+      robot_(context.live.robot()),
+      writer_(std::make_unique<FoxgloveWriter>(robot_->model)),
       walked_(context.live.status().gait) {
-  hub_.publish(kRobotDescription, 0, shared(FoxgloveWriter::robot_description(urdf)), http::ChannelHub::latched);
+  hub_.publish(kRobotDescription, 0, shared(FoxgloveWriter::robot_description(robot_->urdf)),
+               http::ChannelHub::latched);
   hub_.publish(kGait, 0, shared(FoxgloveWriter::gait(*walked_, 0, 0.0)), http::ChannelHub::latched);
+}
+
+void FoxgloveServer::change_body(std::shared_ptr<const Robot> robot) {
+  writer_ = std::make_unique<FoxgloveWriter>(robot->model);
+  last_step_ = -1;
+  hub_.publish(kRobotDescription, 0, shared(FoxgloveWriter::robot_description(robot->urdf)), http::ChannelHub::latched);
+  loop_.post([this, advertised = shared(advertise(robot->model))] {
+    advertise_ = advertised;
+    hub_.close_all();
+  });
+  robot_ = std::move(robot);
 }
 
 const std::vector<std::string>& FoxgloveServer::subprotocols() {
@@ -181,7 +194,7 @@ void FoxgloveServer::set_parameters(http::StreamClient& client, const json& mess
   GaitRequest gait;
   try {
     bodies = parameter_bodies(message.contains("parameters") ? message["parameters"] : json());
-    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim, context_.robot.model);
+    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim, context_.robot()->model);
     if (!bodies.gait.empty()) gait = gait_request(context_, bodies.gait);
   } catch (...) {
     return answer(client, id, answer_for(std::current_exception(), {0, "setParameters", "/foxglove"}), {});
@@ -237,15 +250,15 @@ void FoxgloveServer::status(http::StreamClient& client, int level, const std::st
 }
 
 void FoxgloveServer::on_frame(const Frame& frame) {
-  const std::string& marks = writer_.ground_marks(frame);  // every frame: the trail is made of them
+  const std::string& marks = writer_->ground_marks(frame);  // every frame: the trail is made of them
   const std::vector<WalkEvent>& events =
-      writer_.events(frame, [this] { return context_.live.status().tipping_reason; });
+      writer_->events(frame, [this] { return context_.live.status().tipping_reason; });
   if (counters_.clients.load(std::memory_order_relaxed) == 0) return;
   const std::uint64_t time = foxglove_time(frame.time);
   hub_.send_all({shared(http::ChannelHub::time_message(time)), true, true});
-  if (hub_.has_subscribers(kTransforms)) publish(kTransforms, frame, writer_.transforms(frame));
-  if (hub_.has_subscribers(kJointStates)) publish(kJointStates, frame, writer_.joint_states(frame));
-  if (hub_.has_subscribers(kPower)) publish(kPower, frame, writer_.power(frame));
+  if (hub_.has_subscribers(kTransforms)) publish(kTransforms, frame, writer_->transforms(frame));
+  if (hub_.has_subscribers(kJointStates)) publish(kJointStates, frame, writer_->joint_states(frame));
+  if (hub_.has_subscribers(kPower)) publish(kPower, frame, writer_->power(frame));
   if (hub_.has_subscribers(kGroundMarks)) publish(kGroundMarks, frame, marks);
   for (const WalkEvent& event : events)
     hub_.publish(kEvents, time, shared(FoxgloveWriter::event(event, frame)), http::ChannelHub::kept);

@@ -27,10 +27,10 @@ namespace bopbop::api {
 
 class FoxgloveServer : public http::StreamService {
  public:
-  /// Serves `context`'s live walk on `loop`'s thread, counting in `counters`; `urdf` is the
-  /// robot's URDF text. Every argument must outlive the server's use.
+  /// Serves `context`'s live walk on `loop`'s thread, counting in `counters`. Every argument must
+  /// outlive the server's use.
   FoxgloveServer(ApiContext& context, const http::AccessPolicy& access, http::StreamLoop& loop,
-                 http::StreamCounters& counters, const std::string& urdf);
+                 http::StreamCounters& counters);
 
   /// The subprotocols it speaks, in the order it prefers them when a client offers both.
   static const std::vector<std::string>& subprotocols();
@@ -39,6 +39,10 @@ class FoxgloveServer : public http::StreamService {
   void on_frame(const Frame& frame);
   /// Any thread: a going-away close to every client.
   void close_all() { hub_.close_all(); }
+  /// While the live loop is stopped for a change of body: the channels, the messages and the
+  /// latched /robot_description follow `robot`, and every client is closed, to connect again to
+  /// the new body's channels (Foxglove reconnects by itself).
+  void change_body(std::shared_ptr<const Robot> robot);
 
   void open(http::StreamClient& client) override;
   void receive(http::StreamClient& client, std::string_view message, bool binary) override;
@@ -69,7 +73,8 @@ class FoxgloveServer : public http::StreamService {
   std::unordered_map<http::StreamClient*, unsigned long> serials_;
   unsigned long next_serial_ = 1;
   /// Director's thread:
-  FoxgloveWriter writer_;
+  std::shared_ptr<const Robot> robot_;  // the body writer_ writes (it refers to its model)
+  std::unique_ptr<FoxgloveWriter> writer_;
   std::shared_ptr<const Solution> walked_;
   long last_step_ = -1;
 };

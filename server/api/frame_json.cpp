@@ -44,7 +44,8 @@ std::string FrameWriter::state(const Frame& f) const {
   return out;
 }
 
-std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id) {
+std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id,
+                          long body_revision) {
   nlohmann::json links = nlohmann::json::array(), joints = nlohmann::json::array();
   for (const Link& link : model.links) links.push_back(link.name);
   for (const Joint& joint : model.joints) joints.push_back(joint.name);
@@ -55,6 +56,7 @@ std::string hello_message(const Model& model, const DirectorRates& rates, const 
                         {"rates", {{"display", rates.display}, {"motion", rates.motion}, {"world", rates.world}}},
                         {"links", links},
                         {"joints", joints},
+                        {"body", body_revision},
                         {"frame", "world"}}
       .dump();
 }

@@ -23,7 +23,9 @@ class FrameWriter {
   std::vector<std::string> joint_keys_;  // in the actuated order
 };
 
-/// {"type":"hello"}: protocol version, session id, rates, link and joint names.
-std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id);
+/// {"type":"hello"}: protocol version, session id, rates, link and joint names, and the body's
+/// revision (GET /api/body: a page drawing another revision draws another robot).
+std::string hello_message(const Model& model, const DirectorRates& rates, const std::string& session_id,
+                          long body_revision = 0);
 
 }  // namespace bopbop::api

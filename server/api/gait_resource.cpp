@@ -37,7 +37,8 @@ bool from_reset(const ApiRequest& request) {
 }
 
 // The solved gait walked from the start, now.
-ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Solution>& solved, const std::string& why) {
+ApiResponse restart_with(ApiContext& context, const Robot& robot, const std::shared_ptr<const Solution>& solved,
+                         const std::string& why) {
   Command command;
   command.kind = Command::restart;
   command.plan = {solved};
@@ -49,14 +50,15 @@ ApiResponse restart_with(ApiContext& context, const std::shared_ptr<const Soluti
   message["type"] = "gait";
   message["step"] = 0;
   message["steps_left"] = 0;
-  context.live.apply(command, message.dump());
+  context.live.apply(command, message.dump(), &robot);
   return http::json_response(200, body);
 }
 
 // The solved gait planned as a change from the walk as it is, tried ahead, then posted; refused
 // with the reason (and nothing changed) when walking it ahead makes the robot fall.
-ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>& solved, const std::string& by) {
-  const GaitChange change = plan_gait_change(context.robot, context.live.snapshot(), solved);
+ApiResponse change_to(ApiContext& context, const Robot& robot, const std::shared_ptr<const Solution>& solved,
+                      const std::string& by) {
+  const GaitChange change = plan_gait_change(robot, context.live.snapshot(&robot), solved);
   if (!change.walkable) {
     const std::string message = "this change cannot be walked from the walk as it is: " + change.reason +
                                 ". The walk goes on with its gait; PUT /api/gait?from=reset starts the new gait from "
@@ -75,7 +77,7 @@ ApiResponse change_to(ApiContext& context, const std::shared_ptr<const Solution>
                                                   " steps, through gaits solved on the way";
   json message = body;
   message["type"] = "gait";
-  context.live.apply(command, message.dump());
+  context.live.apply(command, message.dump(), &robot);
   return http::json_response(200, body);
 }
 
@@ -85,25 +87,28 @@ void get_gait(ApiContext& context, Call& call) { call.respond(raw_json(*context.
 
 GaitRequest gait_request(const ApiContext& context, const json& body, bool reset) {
   GaitRequest request;
+  request.robot = context.live.robot();
   request.latest = latest_gait(context);
   request.gait = gait_from_json(body, request.latest->gait);
   request.from_reset = reset;
-  validate(request.gait, context.robot.model.sole);
+  validate(request.gait, request.robot->model.sole);
   return request;
 }
 
 ApiResponse walk_gait(ApiContext& context, const GaitRequest& request, const std::string& by) {
   std::shared_ptr<const Solution> solved;
   try {
-    solved = std::make_shared<const Solution>(context.workers.solve_warm(request.gait, *request.latest));
+    solved =
+        std::make_shared<const Solution>(context.workers.solve_warm(*request.robot, request.gait, *request.latest));
   } catch (const InfeasibleGait& e) {
     announce_error(context, "infeasible", by + " refused: " + e.what());
     throw;
   }
   try {
-    if (request.from_reset) return restart_with(context, solved, "as asked (from=reset)");
-    if (context.live.status().tipping) return restart_with(context, solved, "BopBop had fallen");
-    return change_to(context, solved, by);
+    const Robot& robot = *request.robot;
+    if (request.from_reset) return restart_with(context, robot, solved, "as asked (from=reset)");
+    if (context.live.status().tipping) return restart_with(context, robot, solved, "BopBop had fallen");
+    return change_to(context, robot, solved, by);
   } catch (const ParameterError& e) {
     // Solved, but not walkable live (say a ZMP segment shorter than a sample): the request was well-formed.
     throw ApiError(422, "infeasible", std::string("the solved gait cannot be walked live: ") + e.what());

@@ -1,6 +1,7 @@
 #include "live_simulation.hpp"
 
 #include "engine/solution_io.hpp"
+#include "http/message.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,21 +21,37 @@ nlohmann::json solved_gait_json(const Solution& solution) {
           {"support_foot", side_name(solution.support)}};
 }
 
-LiveSimulation::LiveSimulation(const Robot& robot, std::shared_ptr<const Solution> gait, http::Broadcast& broadcast,
-                               std::chrono::seconds auto_reset, DirectorRates rates)
+namespace {
+
+// A command the Director dropped unanswered (its mailbox went with a change of body) leaves its
+// promise broken: said as such, not as taken.
+template <class T>
+T taken_or_dropped(std::future<T>& future) {
+  try {
+    return future.get();
+  } catch (const std::future_error&) {
+    throw http::ApiError(409, "body_changed", "the body changed before the walk took this; send it again");
+  }
+}
+
+}  // namespace
+
+LiveSimulation::LiveSimulation(const std::shared_ptr<const Robot>& robot, std::shared_ptr<const Solution> gait,
+                               http::Broadcast& broadcast, std::chrono::seconds auto_reset, DirectorRates rates)
     : broadcast_(broadcast),
-      director_(robot, gait, rates),
-      writer_(robot.model),
-      recorder_(director_.rates().display, robot.model.links.size()),
+      walk_(std::make_shared<Walk>(robot, gait, rates)),
+      writer_(robot->model),
+      recorder_(walk_->director.rates().display, robot->model.links.size()),
       walked_(std::move(gait)),
       auto_reset_(auto_reset) {}
 
 LiveSimulation::~LiveSimulation() { stop(); }
 
 void LiveSimulation::start() {
-  loop_ = std::thread([this] {
+  stop_ = false;
+  loop_ = std::thread([this, walk = walk()] {
     try {
-      director_.run(stop_, [this](const Frame& frame) { on_frame(frame); });
+      walk->director.run(stop_, [this](const Frame& frame) { on_frame(frame); });
     } catch (const std::exception& e) {
       // The walk is over but the server keeps answering: REST reports the last status.
       std::cerr << "bopbop serve: the live simulation stopped: " << e.what() << "\n";
@@ -44,9 +61,38 @@ void LiveSimulation::start() {
   });
 }
 
-void LiveSimulation::stop() {
+void LiveSimulation::halt() {
   stop_ = true;
   if (loop_.joinable()) loop_.join();
+}
+
+void LiveSimulation::stop() {
+  std::lock_guard<std::mutex> lock(loop_mutex_);
+  finished_ = true;
+  halt();
+}
+
+void LiveSimulation::change_body(const std::shared_ptr<const Robot>& robot, std::shared_ptr<const Solution> gait,
+                                 const std::function<void()>& while_stopped) {
+  auto next = std::make_shared<Walk>(robot, gait, rates());  // throws before anything stops
+  std::lock_guard<std::mutex> lock(loop_mutex_);
+  if (finished_) throw http::ApiError(409, "stopping", "the server is stopping");
+  const bool running = loop_.joinable();
+  halt();
+  try {
+    recorder_.clear(robot->model.links.size());
+  } catch (...) {
+    if (running) start();
+    throw;
+  }
+  while_stopped();
+  writer_ = FrameWriter(robot->model);
+  walked_ = std::move(gait);
+  last_step_ = 0;
+  last_walk_ = WalkState::walking;
+  unwatched_since_ = 0;
+  std::atomic_store(&walk_, std::move(next));  // the walk before goes with its last holder
+  if (running) start();
 }
 
 void LiveSimulation::on_frame(const Frame& frame) {
@@ -56,7 +102,7 @@ void LiveSimulation::on_frame(const Frame& frame) {
     last_walk_ = frame.walk;
   }
   reset_when_unwatched(frame);
-  recorder_.record(frame, walked_, [this] { return director_.status().tipping_reason; });
+  recorder_.record(frame, walked_, [this] { return status().tipping_reason; });
   // No client, no serialisation: the loop's cost does not depend on whether anyone watches.
   if (broadcast_.has_clients()) broadcast_.send_state(writer_.state(frame));
   if (frame_listener_) frame_listener_(frame);
@@ -65,7 +111,7 @@ void LiveSimulation::on_frame(const Frame& frame) {
 // A new gait is taken only at a step boundary, so the status is looked at only there.
 void LiveSimulation::announce_if_taken(const Frame& frame) {
   last_step_ = frame.step;
-  const SimStatus status = director_.status();
+  const SimStatus status = this->status();
   if (!status.gait || status.gait == walked_) return;
   walked_ = status.gait;
   nlohmann::json message = solved_gait_json(*walked_);
@@ -77,7 +123,7 @@ void LiveSimulation::announce_if_taken(const Frame& frame) {
 }
 
 void LiveSimulation::announce_fall() {
-  const SimStatus status = director_.status();
+  const SimStatus status = this->status();
   if (!status.fall) return;
   nlohmann::json message = fall_json(*status.fall);
   message["type"] = "fall";
@@ -98,7 +144,7 @@ void LiveSimulation::reset_when_unwatched(const Frame& frame) {
   unwatched_since_ = 0;
   Command reset;
   reset.kind = Command::reset;
-  director_.post(reset);
+  walk()->director.post(reset);
 }
 
 std::optional<double> LiveSimulation::auto_reset_in() const {
@@ -109,32 +155,50 @@ std::optional<double> LiveSimulation::auto_reset_in() const {
   return std::max(0.0, std::chrono::duration<double>(left).count());
 }
 
-void LiveSimulation::apply(Command command, std::string announcement) {
+namespace {
+
+void check_body(const std::shared_ptr<const Robot>& walked, const Robot* on) {
+  if (on && walked.get() != on)
+    throw http::ApiError(409, "body_changed", "the body changed while this was made for the one before; send it again");
+}
+
+}  // namespace
+
+void LiveSimulation::apply(Command command, std::string announcement, const Robot* on) {
   auto taken = std::make_shared<std::promise<void>>();
   std::future<void> done = taken->get_future();
   command.taken = [this, taken, announcement = std::move(announcement)] {
     if (!announcement.empty()) broadcast_.send_event(announcement);
     taken->set_value();
   };
-  director_.post(std::move(command));
+  {
+    const std::shared_ptr<Walk> walk = this->walk();  // not held while waiting: a change of body drops it
+    check_body(walk->robot, on);
+    walk->director.post(std::move(command));
+  }
   if (done.wait_for(kTakeWithin) != std::future_status::ready)
     throw std::runtime_error("the live loop did not take the command within " + std::to_string(kTakeWithin.count()) +
                              " s");
+  taken_or_dropped(done);
 }
 
-Snapshot LiveSimulation::snapshot() {
+Snapshot LiveSimulation::snapshot(const Robot* on) {
   Command command;
   command.kind = Command::snapshot;
   command.snapshot_of = std::make_shared<std::promise<Snapshot>>();
   std::future<Snapshot> future = command.snapshot_of->get_future();
-  director_.post(command);
+  {
+    const std::shared_ptr<Walk> walk = this->walk();
+    check_body(walk->robot, on);
+    walk->director.post(command);
+  }
   if (future.wait_for(std::chrono::seconds(1)) != std::future_status::ready)
     throw std::runtime_error("the live loop did not take a snapshot within a second");
-  return future.get();
+  return taken_or_dropped(future);
 }
 
 std::shared_ptr<const std::string> LiveSimulation::gait_body() const {
-  const SimStatus status = director_.status();
+  const SimStatus status = this->status();
   std::lock_guard<std::mutex> lock(cache_mutex_);
   if (cached_body_ && status.gait == cached_gait_ && status.next == cached_next_ && status.plan_steps == cached_steps_)
     return cached_body_;

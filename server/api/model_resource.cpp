@@ -63,6 +63,6 @@ json model_to_json(const Model& model) {
           {"pen", {{"link", name(model.pen_link)}, {"origin", pose(model.pen)}}}};
 }
 
-void get_model(ApiContext& context, Call& call) { call.respond(raw_json(context.model_body)); }
+void get_model(ApiContext& context, Call& call) { call.respond(raw_json(context.body.get()->model_body)); }
 
 }  // namespace bopbop::api

@@ -7,6 +7,7 @@
 namespace bopbop::api {
 
 struct OptimizationJobs::Job : JobTable::Job {
+  std::shared_ptr<const Robot> robot;  // the body it searches on: the one when it started
   GaitParameters start;
   study::OptimizeOptions options;
   // Written by the job's thread under the table's mutex.
@@ -37,13 +38,14 @@ const OptimizationJobs::Job& OptimizationJobs::record_of(const JobTable::Job& jo
   return static_cast<const Job&>(job);
 }
 
-OptimizationJobs::OptimizationJobs(const Robot& robot, const ApiLimits& limits)
-    : robot_(robot),
-      table_({"optimization", "too_many_optimizations", limits.optimizations_running, limits.optimizations_kept,
+OptimizationJobs::OptimizationJobs(const ApiLimits& limits)
+    : table_({"optimization", "too_many_optimizations", limits.optimizations_running, limits.optimizations_kept,
               kOptimizationRetryAfter}) {}
 
-std::string OptimizationJobs::start(const GaitParameters& start, study::OptimizeOptions options) {
+std::string OptimizationJobs::start(std::shared_ptr<const Robot> robot, const GaitParameters& start,
+                                    study::OptimizeOptions options) {
   auto job = std::make_shared<Job>();
+  job->robot = std::move(robot);
   job->start = start;
   job->options = std::move(options);
   job->options.threads = JobTable::solver_threads();
@@ -60,7 +62,7 @@ std::string OptimizationJobs::start(const GaitParameters& start, study::Optimize
 
 bool OptimizationJobs::run(Job& job) {
   try {
-    study::OptimizeResult result = study::optimize_gait(robot_, job.start, job.options);
+    study::OptimizeResult result = study::optimize_gait(*job.robot, job.start, job.options);
     table_.locked([&] {
       job.evaluations = result.evaluations;
       job.best = result.value;

@@ -17,12 +17,12 @@ namespace bopbop::api {
 
 class OptimizationJobs {
  public:
-  OptimizationJobs(const Robot& robot, const ApiLimits& limits);
+  explicit OptimizationJobs(const ApiLimits& limits);
 
-  /// Starts the search from `start` with `options` (study::check_search(): checked already) on a
-  /// thread of its own; returns the job's id.
+  /// Starts the search from `start` with `options` (study::check_search(): checked already) on
+  /// `robot`, on a thread of its own; returns the job's id.
   /// @throws ApiError 429 too_many_optimizations when limits.optimizations_running jobs already run.
-  std::string start(const GaitParameters& start, study::OptimizeOptions options);
+  std::string start(std::shared_ptr<const Robot> robot, const GaitParameters& start, study::OptimizeOptions options);
 
   /// {"id", "state", "criterion", "evaluations", "max_evaluations", "best", "elapsed"}, then
   /// "result" (done or cancelled) or "error" (failed: the start has no periodic gait); nullopt
@@ -37,7 +37,6 @@ class OptimizationJobs {
   static const Job& record_of(const JobTable::Job& job);  // the table's job is one of ours
   bool run(Job& job);
 
-  const Robot& robot_;
   JobTable table_;
 };
 

@@ -38,7 +38,7 @@ std::vector<study::SearchBound> bounds_of(const json& vary, const Sole& sole) {
 study::OptimizeOptions options_of(const json& body, const ApiContext& context) {
   study::OptimizeOptions options;
   required_fields(body, {"vary"});
-  options.vary = bounds_of(body.at("vary"), context.robot.model.sole);
+  options.vary = bounds_of(body.at("vary"), context.robot()->model.sole);
   const json criterion = body.value("criterion", json("energy_per_metre"));
   try {
     options.criterion = study::criterion_from_name(criterion.is_string() ? criterion.get<std::string>() : "");
@@ -66,8 +66,8 @@ void post_optimization(ApiContext& context, Call& call) {
   only_fields(body, {"vary", "criterion", "speed", "gait", "max_evaluations", "tolerance"});
   const GaitParameters start = gait_over_latest(context, body);
   study::OptimizeOptions options = options_of(body, context);
-  study::check_search(start, options, context.robot.model.sole);  // a bad bound is 400 now, not a failed job
-  const std::string id = context.optimizations.start(start, std::move(options));
+  study::check_search(start, options, context.robot()->model.sole);  // a bad bound is 400 now, not a failed job
+  const std::string id = context.optimizations.start(context.robot(), start, std::move(options));
   ApiResponse response =
       http::json_response(202, {{"id", id}, {"state", "running"}, {"href", "/api/optimizations/" + id}});
   response.headers.emplace_back("Location", "/api/optimizations/" + id);

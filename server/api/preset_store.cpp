@@ -31,11 +31,18 @@ void PresetStore::check_name(const std::string& name) { check_file_name(name, "p
 
 fs::path PresetStore::file_of(const std::string& name) const { return folder_ / (name + kExtension); }
 
-std::optional<GaitParameters> PresetStore::read(const fs::path& file) const {
+std::optional<Preset> PresetStore::read(const fs::path& file) const {
   std::ifstream in(file);
   if (!in) return std::nullopt;
   try {
-    return gait_from_json(nlohmann::json::parse(in));
+    nlohmann::json saved = nlohmann::json::parse(in);
+    Preset preset;
+    if (saved.is_object() && saved.contains("body")) {
+      preset.body = saved["body"];
+      saved.erase("body");
+    }
+    preset.gait = gait_from_json(saved);
+    return preset;
   } catch (const std::exception& e) {
     // A file edited by hand into something else: listed as absent, reported once per read.
     std::cerr << "bopbop serve: ignoring preset " << file << ": " << e.what() << "\n";
@@ -49,22 +56,22 @@ std::size_t PresetStore::count() const {
   return n;
 }
 
-std::vector<std::pair<std::string, GaitParameters>> PresetStore::list() const {
-  std::vector<std::pair<std::string, GaitParameters>> presets;
+std::vector<std::pair<std::string, Preset>> PresetStore::list() const {
+  std::vector<std::pair<std::string, Preset>> presets;
   for (const auto& entry : fs::directory_iterator(folder_)) {
     if (!is_kept_file(entry, kExtension)) continue;
-    if (auto gait = read(entry.path())) presets.emplace_back(entry.path().stem().string(), *gait);
+    if (auto preset = read(entry.path())) presets.emplace_back(entry.path().stem().string(), std::move(*preset));
   }
   std::sort(presets.begin(), presets.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   return presets;
 }
 
-std::optional<GaitParameters> PresetStore::get(const std::string& name) const {
+std::optional<Preset> PresetStore::get(const std::string& name) const {
   check_name(name);
   return read(file_of(name));
 }
 
-bool PresetStore::put(const std::string& name, const GaitParameters& gait) {
+bool PresetStore::put(const std::string& name, const Preset& preset) {
   check_name(name);
   std::lock_guard<std::mutex> lock(mutex_);
   const bool created = !fs::exists(file_of(name));
@@ -73,7 +80,9 @@ bool PresetStore::put(const std::string& name, const GaitParameters& gait) {
     out << "at most " << max_ << " presets are kept; delete one first";
     throw http::ApiError(429, "too_many_presets", out.str());
   }
-  write_atomically(file_of(name), gait_to_json(gait).dump(2) + "\n");
+  nlohmann::json saved = gait_to_json(preset.gait);
+  if (!preset.body.is_null()) saved["body"] = preset.body;
+  write_atomically(file_of(name), saved.dump(2) + "\n");
   return created;
 }
 

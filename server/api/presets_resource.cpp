@@ -11,11 +11,19 @@ using nlohmann::json;
 
 namespace {
 
-// {"presets": [{"name", "gait"}, ...]} sorted by name: GET /api/presets' body.
-json preset_list(const PresetStore& store) {
-  json presets = json::array();
-  for (const auto& [name, gait] : store.list()) presets.push_back({{"name", name}, {"gait", gait_to_json(gait)}});
-  return presets;
+// Whether `preset` was saved on the body walked now (one saved before bodies could change was
+// saved on the reference body).
+bool same_body(const ApiContext& context, const Preset& preset) {
+  const json& now = context.body.get()->request;
+  if (!preset.body.is_null()) return preset.body == now;
+  return now == json{{"parameters", body_to_json(BodyParameters{})}};
+}
+
+// {"name", "gait", "same_body"}, and with `body` its body (PUT /api/body's request, null if none).
+json preset_json(const ApiContext& context, const std::string& name, const Preset& preset, bool body) {
+  json j = {{"name", name}, {"gait", gait_to_json(preset.gait)}, {"same_body", same_body(context, preset)}};
+  if (body) j["body"] = preset.body;
+  return j;
 }
 
 // Tells every WebSocket client of the change (after it is on disk), so that pages follow each
@@ -27,30 +35,48 @@ void announce(ApiContext& context, const char* change, const std::string& name, 
   context.broadcast.send_event(event.dump());
 }
 
+// The body a preset is saved with: the one asked for (made, so that a body that cannot be made is
+// refused now, not when the preset is loaded), else the body walked now.
+json body_to_keep(const ApiContext& context, const json& asked) {
+  if (asked.is_null()) return context.body.get()->request;
+  try {
+    return served_body(asked, context.models).request;
+  } catch (const ModelError& e) {
+    throw ApiError(422, "invalid_body", e.what(), "body.urdf");
+  }
+}
+
 }  // namespace
 
 void list_presets(ApiContext& context, Call& call) {
-  call.respond(http::json_response(200, {{"presets", preset_list(context.presets)}}));
+  json presets = json::array();
+  for (const auto& [name, preset] : context.presets.list())
+    presets.push_back(preset_json(context, name, preset, false));
+  call.respond(http::json_response(200, {{"presets", presets}}));
 }
 
 void get_preset(ApiContext& context, Call& call) {
   const std::string& name = call.params.at(0);
-  const auto gait = context.presets.get(name);
-  if (!gait) throw ApiError(404, "not_found", "no preset " + name);
-  call.respond(http::json_response(200, {{"name", name}, {"gait", gait_to_json(*gait)}}));
+  const auto preset = context.presets.get(name);
+  if (!preset) throw ApiError(404, "not_found", "no preset " + name);
+  call.respond(http::json_response(200, preset_json(context, name, *preset, true)));
 }
 
-// A partial body keeps the paper's reference values: a preset is complete on disk. Writes and
-// deletes (fsyncs: milliseconds to tens of them) run on a worker.
+// A partial body keeps the paper's reference values: a preset is complete on disk. The body is
+// kept with the gait. Writes and deletes (fsyncs: milliseconds to tens of them) run on a worker.
 void put_preset(ApiContext& context, Call& call) {
   const std::string name = call.params.at(0);
   PresetStore::check_name(name);
-  const GaitParameters gait = gait_from_json(http::json_body(call.request, true));
-  validate(gait, context.robot.model.sole);
-  context.workers.run(call.request, call.respond, [&context, name, gait] {
-    const bool created = context.presets.put(name, gait);
+  json request = http::json_body(call.request, true);
+  const json asked = request.is_object() && request.contains("body") ? request["body"] : json();
+  if (request.is_object()) request.erase("body");
+  const GaitParameters gait = gait_from_json(request);
+  validate(gait, context.robot()->model.sole);
+  context.workers.run(call.request, call.respond, [&context, name, gait, asked] {
+    const Preset preset{gait, body_to_keep(context, asked)};
+    const bool created = context.presets.put(name, preset);
     announce(context, "saved", name, &gait);
-    ApiResponse response = http::json_response(created ? 201 : 200, {{"name", name}, {"gait", gait_to_json(gait)}});
+    ApiResponse response = http::json_response(created ? 201 : 200, preset_json(context, name, preset, false));
     if (created) response.headers.emplace_back("Location", "/api/presets/" + name);
     return response;
   });

@@ -33,12 +33,13 @@ json recorder_json(const WalkRecorder& recorder) {
   return state;
 }
 
-// The frames' files written and kept on a worker (JSON and fsyncs: tens of milliseconds).
+// The frames' files written and kept on a worker (JSON and fsyncs: tens of milliseconds), with the
+// body walked (the ring holds no frame of another: a change of body clears it).
 void keep(ApiContext& context, Call& call, const std::string& name, Recording recording) {
   auto frames = std::make_shared<Recording>(std::move(recording));
-  context.workers.run(call.request, call.respond, [&context, name, frames] {
+  context.workers.run(call.request, call.respond, [&context, name, frames, robot = context.live.robot()] {
     const RecordingFiles files =
-        write_recording(*frames, context.robot.model, context.urdf, context.live.recorder().display_rate());
+        write_recording(*frames, robot->model, robot->urdf, context.live.recorder().display_rate());
     json body = info_json(context.recordings.put(name, files));
     body["frames"] = frames->size();
     body["start"] = frames->front().frame.time;

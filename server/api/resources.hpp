@@ -17,8 +17,11 @@ namespace bopbop::api {
 void get_health(ApiContext& context, Call& call);
 void get_stats(ApiContext& context, Call& call);
 
-/// the robot (model_resource.cpp) and this API's OpenAPI document (openapi.cpp)
+/// the robot (model_resource.cpp), its body (body_resource.cpp) and this API's OpenAPI document (openapi.cpp)
 void get_model(ApiContext& context, Call& call);
+void get_body(ApiContext& context, Call& call);
+void get_body_urdf(ApiContext& context, Call& call);
+void put_body(ApiContext& context, Call& call);
 void get_openapi(ApiContext& context, Call& call);
 
 /// the live gait (gait_resource.cpp)
@@ -29,6 +32,7 @@ void put_gait(ApiContext& context, Call& call);
 /// whether it starts from a reset.
 struct GaitRequest {
   GaitParameters gait;
+  std::shared_ptr<const Robot> robot;      // the body it is solved and walked on
   std::shared_ptr<const Solution> latest;  // the one a waiting change ends with if there is one, else the walked
   bool from_reset = false;                 // start the new gait from a reset instead of changing to it walking
 };

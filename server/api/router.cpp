@@ -47,7 +47,17 @@ Router::Router(ApiContext& context) : context_(context) {
       {"GET", "/api/health", get_health,
        "Liveness, version and session id", "", "Health", 200, {}},
       {"GET", "/api/model", get_model,
-       "The robot: links, visuals, joints, sole, pen, masses", "", "Model", 200, {}},
+       "The robot: links, visuals, joints, sole, pen, masses, and the body's revision", "", "Model", 200, {}},
+      {"GET", "/api/body", get_body,
+       "The body walked and solved on: its parameters (null for a URDF of one's own), mass, sole, revision", "",
+       "Body", 200, {}},
+      {"GET", "/api/body/urdf", get_body_urdf,
+       "The body's URDF text", "", "", 200, {}},
+      {"PUT", "/api/body", put_body,
+       "Change the body: {parameters} of Winter's proportions or {urdf} of one's own, with an optional gait "
+       "(partial over the live one); the walk starts again on it from the start; 409 while a recording runs, 422 "
+       "for a body that cannot walk the gait",
+       "BodyRequest", "Body", 200, {400, 409, 413, 415, 422, 429}},
       {"GET", "/api/gait", get_gait,
        "The live gait with its summary, and the one waiting for the next step boundary", "", "LiveGait", 200, {}},
       {"PUT", "/api/gait", put_gait,

@@ -96,7 +96,7 @@ std::vector<Command> sim_commands(const json& body, const Model& model) {
 
 void put_sim(ApiContext& context, Call& call) {
   const json body = http::json_body(call.request, true);
-  apply_then_answer(context, call, sim_commands(body, context.robot.model), body);
+  apply_then_answer(context, call, sim_commands(body, context.robot()->model), body);
 }
 
 void post_reset(ApiContext& context, Call& call) {

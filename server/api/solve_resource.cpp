@@ -43,7 +43,8 @@ ApiResponse solution_response(const Solution& solution, const Model& model, bool
 void post_solve(ApiContext& context, Call& call) {
   const nlohmann::json body = http::json_body(call.request, false);
   const GaitParameters gait = body.is_null() ? GaitParameters{} : gait_from_json(body);
-  validate(gait, context.robot.model.sole);
+  const std::shared_ptr<const Robot> robot = context.robot();
+  validate(gait, robot->model.sole);
   SolveOptions options;
   std::optional<std::string> client;
   for (const auto& [key, value] : query_of(call.request.query, {"rate", "client"})) {
@@ -52,17 +53,17 @@ void post_solve(ApiContext& context, Call& call) {
   }
   const bool csv = accepts_csv(call.request);
   if (!client) {
-    context.workers.solve(call.request, call.respond, [&context, gait, options, csv] {
-      return solution_response(context.workers.timed_solve(gait, options), context.robot.model, csv);
+    context.workers.solve(call.request, call.respond, [&context, robot, gait, options, csv] {
+      return solution_response(context.workers.timed_solve(*robot, gait, options), robot->model, csv);
     });
     return;
   }
   const unsigned long request = context.previews.ask();
-  context.workers.solve(call.request, call.respond, [&context, gait, options, csv, client = *client, request] {
+  context.workers.solve(call.request, call.respond, [&context, robot, gait, options, csv, client = *client, request] {
     if (!context.previews.newest(client, request)) throw superseded();  // not started
-    const Solution solution = context.workers.solve_warm(gait, *context.live.status().gait, options);
+    const Solution solution = context.workers.solve_warm(*robot, gait, *context.live.status().gait, options);
     if (!context.previews.newest(client, request)) throw superseded();  // answer dropped
-    return solution_response(solution, context.robot.model, csv);
+    return solution_response(solution, robot->model, csv);
   });
   context.previews.accept(*client, request);  // queued (429 would have thrown): older ones are stale
 }

@@ -12,6 +12,7 @@ namespace bopbop::api {
 using Clock = JobTable::Clock;
 
 struct SweepJobs::Job : JobTable::Job {
+  std::shared_ptr<const Robot> robot;  // the body it solves on: the one when it started
   study::GaitGrid grid;
   std::vector<GaitParameters> gaits;  // the grid's points
   std::atomic<int> done{0};
@@ -41,14 +42,14 @@ constexpr int kSweepRetryAfter = 2;
 
 const SweepJobs::Job& SweepJobs::record_of(const JobTable::Job& job) { return static_cast<const Job&>(job); }
 
-SweepJobs::SweepJobs(const Robot& robot, const ApiLimits& limits, std::function<void(std::string)> announce)
-    : robot_(robot),
-      announce_(announce),
+SweepJobs::SweepJobs(const ApiLimits& limits, std::function<void(std::string)> announce)
+    : announce_(announce),
       table_({"sweep", "too_many_sweeps", limits.sweeps_running, limits.sweeps_kept, kSweepRetryAfter},
              std::move(announce)) {}
 
-std::string SweepJobs::start(const study::GaitGrid& grid) {
+std::string SweepJobs::start(std::shared_ptr<const Robot> robot, const study::GaitGrid& grid) {
   auto job = std::make_shared<Job>();
+  job->robot = std::move(robot);
   job->grid = grid;
   job->gaits = study::grid_gaits(grid);
   Job& record = *job;
@@ -70,7 +71,7 @@ void SweepJobs::run(Job& job) {
   options.threads = JobTable::solver_threads();
   options.cancel = &job.cancel;
   options.progress = [this, &job](int done, int total) { progress(job, done, total); };
-  std::vector<study::SweepResult> results = study::run_sweep(robot_, job.gaits, options);
+  std::vector<study::SweepResult> results = study::run_sweep(*job.robot, job.gaits, options);
   table_.locked([&] { job.results = std::move(results); });
 }
 

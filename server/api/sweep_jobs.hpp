@@ -21,12 +21,12 @@ namespace bopbop::api {
 class SweepJobs {
  public:
   /// `announce` gets each progress message ({"type":"sweep", ...}) for the WebSocket clients.
-  SweepJobs(const Robot& robot, const ApiLimits& limits, std::function<void(std::string)> announce);
+  SweepJobs(const ApiLimits& limits, std::function<void(std::string)> announce);
 
-  /// Starts solving the points of `grid` (study::grid_gaits(): checked already) on a thread of its
-  /// own; returns the job's id.
+  /// Starts solving the points of `grid` (study::grid_gaits(): checked already) on `robot`, on a
+  /// thread of its own; returns the job's id.
   /// @throws ApiError 429 too_many_sweeps when limits.sweeps_running jobs already run.
-  std::string start(const study::GaitGrid& grid);
+  std::string start(std::shared_ptr<const Robot> robot, const study::GaitGrid& grid);
 
   /// Progress, and the results once finished; nullopt for an unknown id.
   std::optional<nlohmann::json> describe(const std::string& id) const;
@@ -43,7 +43,6 @@ class SweepJobs {
   void run(Job& job);
   void progress(Job& job, int done, int total);
 
-  const Robot& robot_;
   std::function<void(std::string)> announce_;
   JobTable table_;
 };

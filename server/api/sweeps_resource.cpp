@@ -24,7 +24,7 @@ study::GridAxis axis_of(const json& item, const std::string& prefix, const ApiCo
   const std::string parameter = item.at("parameter").is_string() ? item.at("parameter").get<std::string>() : "";
   Range range{};
   try {
-    range = study::parameter_range(parameter, context.robot.model.sole);
+    range = study::parameter_range(parameter, context.robot()->model.sole);
     study::parameter_value(base, parameter);  // a segment the schedule has
   } catch (const ParameterError& e) {
     throw invalid(prefix + "parameter", e.what());
@@ -68,7 +68,7 @@ GaitParameters gait_over_latest(const ApiContext& context, const json& body) {
     throw invalid("gait", "gait must be an object of gait parameters (a partial one keeps the live gait's)");
   const SimStatus status = context.live.status();
   GaitParameters base = gait_from_json(gait, (status.next ? status.next : status.gait)->gait);
-  validate(base, context.robot.model.sole);
+  validate(base, context.robot()->model.sole);
   return base;
 }
 
@@ -83,7 +83,7 @@ void post_sweep(ApiContext& context, Call& call) {
   } catch (const ParameterError& e) {  // an axis twice
     throw invalid("grid", e.what());
   }
-  const std::string id = context.sweeps.start(grid);
+  const std::string id = context.sweeps.start(context.robot(), grid);
   std::size_t total = 1;
   for (const study::GridAxis& axis : grid.axes) total *= axis.values.size();
   ApiResponse response =

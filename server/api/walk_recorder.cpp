@@ -27,6 +27,18 @@ WalkRecorder::WalkRecorder(double display_rate, std::size_t links)
   for (RecordedFrame& slot : ring_) slot.frame.links.resize(links);
 }
 
+void WalkRecorder::clear(std::size_t links) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (name_)
+    throw http::ApiError(
+        409, "recording_running",
+        "recording " + *name_ + " is running: stop it before the body changes, or it would hold two bodies");
+  for (RecordedFrame& slot : ring_) slot.frame.links.resize(links);
+  recorded_ = 0;
+  walked_ = kept_ = nullptr;
+  last_paused_ = last_tipping_ = false;
+}
+
 void WalkRecorder::record(const Frame& frame, const std::shared_ptr<const Solution>& gait,
                           const std::function<std::string()>& tipping_reason) {
   const bool repeated = frame.paused && last_paused_;

@@ -39,6 +39,10 @@ class WalkRecorder {
   void record(const Frame& frame, const std::shared_ptr<const Solution>& gait,
               const std::function<std::string()>& tipping_reason);
 
+  /// Forgets every frame, for a body of `links` links (a change of body: the frames before it are
+  /// another robot's). @throws ApiError 409 while a recording runs, which would mix two bodies.
+  void clear(std::size_t links);
+
   /// The last `seconds` (display seconds, at most kRingSeconds) of frames. Any thread.
   Recording last(double seconds) const;
 

@@ -4,9 +4,9 @@
 
 namespace bopbop::api {
 
-Solution Workers::timed_solve(const GaitParameters& gait, const SolveOptions& options) {
+Solution Workers::timed_solve(const Robot& robot, const GaitParameters& gait, const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  Solution solution = solve_gait(robot_.model, robot_.human, gait, options);
+  Solution solution = solve_gait(robot.model, robot.human, gait, options);
   ++solves_;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double total = solve_seconds_.load();
@@ -15,13 +15,14 @@ Solution Workers::timed_solve(const GaitParameters& gait, const SolveOptions& op
   return solution;
 }
 
-Solution Workers::solve_warm(const GaitParameters& gait, const Solution& neighbour, SolveOptions options) {
+Solution Workers::solve_warm(const Robot& robot, const GaitParameters& gait, const Solution& neighbour,
+                             SolveOptions options) {
   options.warm_start = &neighbour;
   try {
-    return timed_solve(gait, options);
+    return timed_solve(robot, gait, options);
   } catch (const InfeasibleGait&) {
     options.warm_start = nullptr;
-    return timed_solve(gait, options);
+    return timed_solve(robot, gait, options);
   }
 }
 

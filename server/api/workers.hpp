@@ -16,8 +16,8 @@ namespace bopbop::api {
 class Workers {
  public:
   /// `off_loop` runs a job on a worker thread.
-  Workers(const Robot& robot, int max_solves_waiting, std::function<void(std::function<void()>)> off_loop)
-      : robot_(robot), max_waiting_(max_solves_waiting), off_loop_(std::move(off_loop)) {}
+  Workers(int max_solves_waiting, std::function<void(std::function<void()>)> off_loop)
+      : max_waiting_(max_solves_waiting), off_loop_(std::move(off_loop)) {}
 
   /// Runs `work` (returning the answer) on a worker and answers `respond` with it; what it throws
   /// becomes the error answer of answer_for().
@@ -29,18 +29,18 @@ class Workers {
   template <class Work>
   void solve(const http::ApiRequest& request, http::Responder respond, Work work);
 
-  /// solve_gait, counted and timed for /api/stats. Throws what solve_gait throws.
-  Solution timed_solve(const GaitParameters& gait, const SolveOptions& options);
+  /// solve_gait on `robot`, counted and timed for /api/stats. Throws what solve_gait throws.
+  Solution timed_solve(const Robot& robot, const GaitParameters& gait, const SolveOptions& options);
   /// From `neighbour` first (a small change converges in a few iterations), cold if that fails;
   /// `options` as timed_solve's (its warm start is set here).
-  Solution solve_warm(const GaitParameters& gait, const Solution& neighbour, SolveOptions options = {});
+  Solution solve_warm(const Robot& robot, const GaitParameters& gait, const Solution& neighbour,
+                      SolveOptions options = {});
 
   long solves() const { return solves_.load(); }
   int waiting() const { return waiting_.load(); }
   double mean_solve_time() const;  // s; 0 before the first
 
  private:
-  const Robot& robot_;
   const int max_waiting_;
   std::function<void(std::function<void()>)> off_loop_;
   std::atomic<long> solves_{0};

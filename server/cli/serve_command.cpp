@@ -9,6 +9,7 @@
 #include "api/model_resource.hpp"
 #include "api/resources.hpp"
 #include "api/router.hpp"
+#include "engine/solution_io.hpp"
 #include "http/listener.hpp"
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,7 @@ namespace {
 
 using namespace bopbop::api;
 using namespace bopbop::http;
+using nlohmann::json;
 
 // How long open connections get to finish after SIGINT or SIGTERM before they are cut.
 constexpr auto kStopGrace = std::chrono::milliseconds(500);
@@ -44,7 +46,7 @@ constexpr auto kStopGrace = std::chrono::milliseconds(500);
 // The flags of `bopbop serve`, all checked before anything starts.
 struct ServeOptions {
   tcp::endpoint endpoint;
-  std::string web, data;
+  std::string web, data, models;
   int max_connections = 0;
   int threads = 1;  // I/O threads
   std::chrono::seconds idle{30};
@@ -72,6 +74,13 @@ std::shared_ptr<const Solution> initial_gait(const Robot& robot) {
   return std::make_shared<const Solution>(solve_gait(robot.model, robot.human, GaitParameters{}));
 }
 
+// The body given by the flags, as PUT /api/body would ask for it again (presets keep that).
+ServedBody body_of_flags(const Arguments& args) {
+  Robot robot = load_robot_flag(args);
+  json request = args.has("urdf") ? json{{"urdf", robot.urdf}} : json{{"parameters", body_to_json(body_flag(args))}};
+  return served_body(std::move(robot), request);
+}
+
 std::string url_of(const tcp::endpoint& endpoint) {
   const auto address = endpoint.address();
   const std::string host = address.is_unspecified() ? "localhost" : address.to_string();
@@ -82,30 +91,28 @@ std::string url_of(const tcp::endpoint& endpoint) {
 // Everything the server holds, in the order it is built; members are destroyed in reverse, so
 // the io_context (and every session it still owns) goes before what the sessions refer to.
 struct Server {
-  Server(const ServeOptions& options, Robot robot_in)
+  Server(const ServeOptions& options, ServedBody served)
       : transport_limits(transport_limits_of(options)),
         access(options.access),
-        robot(std::move(robot_in)),
+        body(std::move(served)),
         broadcast(streams),
-        live(robot, initial_gait(robot), broadcast, options.auto_reset),
-        sweeps(robot, api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
-        optimizations(robot, api_limits),
+        live(body.get()->robot, initial_gait(*body.get()->robot), broadcast, options.auto_reset),
+        sweeps(api_limits, [this](std::string message) { broadcast.send_event(std::move(message)); }),
+        optimizations(api_limits),
         presets(options.data, api_limits.presets),
         recordings(std::filesystem::path(options.data) / "recordings", api_limits.recordings, options.recording_bytes),
         web(options.web),
         connections(options.max_connections),
-        workers(robot, api_limits.solves_waiting,
+        workers(api_limits.solves_waiting, [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
+        figures([reference = body.get()->robot] { return paper_figures_body(*reference); },
                 [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
-        figures([this] { return paper_figures_body(robot); },
-                [this](std::function<void()> job) { net::post(solvers, std::move(job)); }),
-        context{robot,
+        context{body,
                 live,
                 broadcast,
                 sweeps,
                 optimizations,
                 presets,
                 recordings,
-                robot.urdf,
                 api_limits,
                 workers,
                 figures,
@@ -113,10 +120,13 @@ struct Server {
                 foxglove_counters,
                 [this] { return site.requests(); },
                 random_session_id(),
-                model_to_json(robot.model).dump(),
+                options.models,
+                [this](ServedBody next, std::shared_ptr<const Solution> gait) {
+                  change_body(std::move(next), std::move(gait));
+                },
                 ""},
         router(context),
-        foxglove(context, access, streams, foxglove_counters, robot.urdf),
+        foxglove(context, access, streams, foxglove_counters),
         controller(context, access, streams, controller_counters),
         site(access, web,
              [this](const ApiRequest& request, const Responder& respond) { router.handle(request, respond); },
@@ -129,9 +139,27 @@ struct Server {
                access,
                streams},
         ioc(options.threads) {
-    broadcast.set_hello(
-        std::make_shared<const std::string>(hello_message(robot.model, live.rates(), context.session_id)));
+    greet(*body.get());
     live.set_frame_listener([this](const Frame& frame) { foxglove.on_frame(frame); });
+  }
+
+  // The /ws hello for `served`, sent to every client on a change of body (the page then draws it).
+  void greet(const ServedBody& served) {
+    auto hello = std::make_shared<const std::string>(
+        hello_message(served.robot->model, live.rates(), context.session_id, served.revision));
+    broadcast.set_hello(hello);
+    if (served.revision > 0) broadcast.send_event(*hello);
+  }
+
+  // PUT /api/body's last stage, one change at a time: the controller in charge is let go (a
+  // lock-step one would hold the loop's stop), the walk starts on the new body, the Foxglove
+  // channels follow it while no frame is made, and the /ws clients are greeted with it.
+  void change_body(ServedBody next, std::shared_ptr<const Solution> gait) {
+    std::lock_guard<std::mutex> lock(body_change);
+    std::shared_ptr<const Robot> robot = next.robot;
+    controller.release_all("the body changed");
+    live.change_body(robot, std::move(gait), [&] { foxglove.change_body(robot); });
+    greet(*body.set(std::move(next)));
   }
 
   // Whatever still produces messages or answers stops before the loops it posts to go; the
@@ -154,8 +182,9 @@ struct Server {
   const TransportLimits transport_limits;
   const ApiLimits api_limits;
   const AccessPolicy access;
-  Robot robot;
-  StreamLoop streams;  // the WebSocket sessions' thread
+  CurrentBody body;
+  std::mutex body_change;  // one change of body at a time
+  StreamLoop streams;      // the WebSocket sessions' thread
   Broadcast broadcast;
   StreamCounters foxglove_counters, controller_counters;
   LiveSimulation live;
@@ -258,16 +287,17 @@ ServeOptions options_of(const Arguments& args) {
     throw UsageError(std::string("--allow-origins: ") + e.what());
   }
   options.web = args.text("web");
+  options.models = args.text("models");
   options.data = data_folder(args);
   return options;
 }
 
 int run_serve(const Arguments& args) {
   const ServeOptions options = options_of(args);
-  Robot robot = load_robot_flag(args);
+  ServedBody body = body_of_flags(args);
   std::unique_ptr<Server> server;
   try {
-    server = std::make_unique<Server>(options, std::move(robot));
+    server = std::make_unique<Server>(options, std::move(body));
   } catch (const std::filesystem::filesystem_error& e) {
     throw UsageError(e.what());  // --web or --data unusable
   }

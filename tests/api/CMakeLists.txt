@@ -1,7 +1,7 @@
 # The REST API against the real server (tests/support/bopbop_server.py): every endpoint, the live
 # walk in sequence (change, push, fall, start again), grid sweeps and searches, the paper's
 # figures over REST, presets that survive SIGKILL, and the examples as a user runs them.
-foreach(name rest walk frame_rate preview studies figures preset_durability examples controller)
+foreach(name rest walk frame_rate preview studies figures preset_durability examples controller body)
   add_test(NAME api_${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(api_${name} PROPERTIES ENVIRONMENT "${server_test_env}" TIMEOUT 300)
 endforeach()

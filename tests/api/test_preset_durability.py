@@ -30,6 +30,9 @@ def random_gait(rng):
                              for u in untils]}
 
 
+REFERENCE_BODY = {"parameters": {"height": 1.0, "mass": 30.0}}  # what a preset keeps of the body served
+
+
 class Writer(threading.Thread):
     """PUTs (and now and then DELETEs) its own names until the server dies. `state` is what the
     server has acknowledged per name (a gait, or None when deleted or never written); `in_flight`
@@ -68,7 +71,7 @@ class Writer(threading.Thread):
             expected = 204 if existed else 404
         else:
             expected = 200 if existed else 201
-            if body != {"name": name, "gait": gait}:
+            if body != {"name": name, "gait": gait, "same_body": True}:
                 self.failures.append("PUT %s answered %r for %r" % (name, body, gait))
         if status != expected:
             method = "DELETE" if gait is None else "PUT"
@@ -131,7 +134,8 @@ class PresetDurability(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(self.data)), sorted(name + ".json" for name in present), when)
         for name, gait in present.items():
             with open(os.path.join(self.data, name + ".json")) as f:
-                self.assertEqual(json.load(f), gait, "%s: the file of %s" % (when, name))
+                self.assertEqual(json.load(f), dict(gait, body=REFERENCE_BODY),
+                                 "%s: the file of %s" % (when, name))
         self.assertNotIn("ignoring preset", server.stderr(), when)
 
     def test_files_planted_by_hand(self):
@@ -150,13 +154,16 @@ class PresetDurability(unittest.TestCase):
         server = self.start()
         self.assertEqual(server.json("GET", "/api/health")[0], 200)
         self.assertFalse(os.path.exists(os.path.join(self.data, ".brisk.json.tmp4242.0")))
-        self.assertEqual(server.json("GET", "/api/presets"), (200, {"presets": [{"name": "hand", "gait": good}]}))
+        self.assertEqual(server.json("GET", "/api/presets"),
+                         (200, {"presets": [{"name": "hand", "gait": good, "same_body": True}]}))
         for name in ("truncated", "garbage", "brisk"):
             self.assertEqual(server.json("GET", "/api/presets/" + name)[0], 404, name)
         for name in ("truncated", "garbage"):
             self.assertIn("ignoring preset \"%s/%s.json\"" % (self.data, name), server.stderr())
-        self.assertEqual(server.json("PUT", "/api/presets/garbage", good), (200, {"name": "garbage", "gait": good}))
-        self.assertEqual(server.json("GET", "/api/presets/garbage"), (200, {"name": "garbage", "gait": good}))
+        self.assertEqual(server.json("PUT", "/api/presets/garbage", good),
+                         (200, {"name": "garbage", "gait": good, "same_body": True}))
+        self.assertEqual(server.json("GET", "/api/presets/garbage"),
+                         (200, {"name": "garbage", "gait": good, "same_body": True, "body": REFERENCE_BODY}))
         self.assertEqual([p["name"] for p in server.json("GET", "/api/presets")[1]["presets"]], ["garbage", "hand"])
         self.assertTrue(os.path.exists(os.path.join(self.data, "notes.txt")), "a file not of the store is left alone")
         server.stop()
