@@ -809,6 +809,40 @@ describe('BopBop in the browser', () => {
     await until(async () => (await text('#hud-control')) === 'built-in', { message: 'the built-in control back' });
     assert.equal((await api(server, 'GET', '/api/sim')).body.controller.released, 'the controller disconnected');
   });
+  test('a body set in the Body card is walked and drawn on every page, a bad one is refused by its field, and Reference goes back', async () => {
+    await live();
+    const pelvisHeight = async () => (await page.evaluate(() => globalThis.bopbop.drawnPose())).pelvis.position[2];
+    const before = await pelvisHeight();
+    const other = await openPage(browser.context, server.url);  // a second page, told by the stream
+    await robotDrawn(other.page);
+    await page.locator('#body-height').fill('1.6');
+    await page.locator('#body-mass').fill('60');
+    await page.locator('#body-apply').click();
+    for (const p of [page, other.page]) {
+      await until(async () => (await p.locator('#body-now').textContent()).startsWith('1.6 m, 60 kg'),
+        { timeout: 20000, message: 'the new body shown after the page loaded again' });
+      await robotDrawn(p);
+    }
+    assert.equal((await api(server, 'GET', '/api/body')).body.mass, 60);
+    // The robot drawn is the taller one: the pelvis stands about 1.6 times as high.
+    const ratio = (await pelvisHeight()) / before;
+    assert.ok(ratio > 1.45 && ratio < 1.75, `pelvis height ratio ${ratio}`);
+    const t0 = await hudTime();
+    await until(async () => (await hudTime()) > t0 + 1, { message: 'a second walked on the new body' });
+    await other.page.close();
+
+    await page.locator('#body-height').fill('9');
+    await page.locator('#body-apply').click();
+    await until(async () => (await page.locator('#body-height').getAttribute('aria-invalid')) === 'true',
+      { message: 'the height marked invalid' });
+    assert.match(await text('#body .error[data-field=""]'), /0\.3/);
+    assert.equal((await api(server, 'GET', '/api/body')).body.mass, 60);  // the refused one changed nothing
+
+    await page.locator('#body-reference').click();
+    await until(async () => (await page.locator('#body-now').textContent()).startsWith('1 m, 30 kg'),
+      { timeout: 20000, message: 'the reference body back' });
+    await robotDrawn(page);
+  });
   test('a model error set from the Simulation card is walked and shown, a bad one is refused by its field, and Clear ends it', async () => {
     await live();
     const now = () => text('#mismatch-now');
