@@ -4,26 +4,36 @@
 
     python3 examples/controller.py [--url ws://127.0.0.1:8080/controller] [--rate 200]
                                    [--timing lock-step|real-time] [--seconds 10] [--token TOKEN]
+                                   [--law assist|recovery]
 
 It takes charge, then at each control instant reads the sensors (encoders, the support sole's
 centre of pressure and normal force, the trunk's IMU) and answers with torques added to the
-solved ones, the built-in feedback left on: a light damping of the waist joints' rate errors (the
-encoders against the reference), and a support-ankle torque that draws the centre of pressure back
-towards the sole's middle when the pressure sensor shows it near the toe or the heel. It prints
-what it saw, the IMU's largest trunk rate among it, when it lets go; it stops early, saying so,
-if the robot falls. Start the server first (scripts/run, or bopbop serve).
+solved ones. Two laws:
+
+- assist (the default): the built-in feedback left on, a light damping of the waist joints' rate
+  errors (the encoders against the reference), and a support-ankle torque that draws the centre
+  of pressure back towards the sole's middle when the pressure sensor shows it near the toe or
+  the heel.
+- recovery (1 kHz, the built-in feedback off): joint PD tracking of the reference, and on the
+  waist roll, the trunk's balance, a PD whose torque is limited so that the centre of pressure it
+  will give stays 1 mm inside the sole's side edges. It recovers from sideways pushes the
+  built-in feedback cannot (docs/online.md, "A controller that recovers from pushes").
+
+It prints what it saw, the IMU's largest trunk rate among it, when it lets go; it stops early,
+saying so, if the robot falls. Start the server first (scripts/run, or bopbop serve).
 """
 import argparse
 import base64
 import json
+import math
 import os
 import socket
 import struct
 import sys
 import time
 import urllib.parse
+import urllib.request
 
-SOLE_HALF_LENGTH = 0.10  # m, the reference body's sole is 0.2 m long (GET /api/model: sole.length)
 TRUNK_DAMPING = 0.3      # N m s/rad, on the waist joints' rate errors
 COP_GAIN = 50.0          # N m/m, support ankle torque per metre of centre of pressure past the band
 COP_BAND = 0.6           # the share of the half-length inside which the centre of pressure is left alone
@@ -96,14 +106,33 @@ class Connection:
         self.sock.close()
 
 
-def torques(readings):
-    """The controller's law: N m per joint name, added to the solved torques."""
+def sole_of(url):
+    """GET /api/model's sole ({"length", "width"}, m) of the server at the /controller `url`."""
+    parts = urllib.parse.urlsplit(url)
+    http = urllib.parse.urlunsplit(("https" if parts.scheme == "wss" else "http", parts.netloc, "/api/model", "", ""))
+    with urllib.request.urlopen(http, timeout=10) as answer:
+        return json.load(answer)["sole"]
+
+
+class Assist:
+    """The assist law: N m per joint name, added to the solved torques and the built-in feedback."""
+
+    feedback, rate = True, None  # the built-in feedback stays on; any control rate
+
+    def __init__(self, sole):
+        self.half_length = 0.5 * sole["length"]  # m
+
+    def __call__(self, readings):
+        return assist(readings, self.half_length)
+
+
+def assist(readings, half_length):
     out = {}
     for joint in ("waist_pitch", "waist_roll"):
         error = readings["qd"][joint] - readings["reference"]["qd"][joint]
         out[joint] = -TRUNK_DAMPING * error
     cop_x = readings["sole"]["cop"][0]
-    past = abs(cop_x) - COP_BAND * SOLE_HALF_LENGTH
+    past = abs(cop_x) - COP_BAND * half_length
     if past > 0:
         # A positive support-ankle torque moves the centre of pressure forward (3 N m: 35 mm on
         # the reference body), so the torque that draws it back has the other sign.
@@ -112,10 +141,63 @@ def torques(readings):
     return out
 
 
-def run(url, rate, timing, seconds, token=None, on_miss="hold", law=torques):
-    """Takes charge for `seconds` of simulated time; returns what it saw."""
+# The recovery law's gains. The legs only pitch and the support foot is held flat, so sideways the
+# trunk's roll is the only balance: with the centre of pressure held at a side edge the trunk's
+# roll error diverges as e'' = w^2 e, w = 3.5 rad/s (a 16 kg trunk, its mass centre 0.17 m over
+# the waist). The built-in feedback holds the centre of pressure 4 mm inside the edge.
+KP_SUPPORT, KD_SUPPORT = 800.0, 2.0  # N m/rad, N m s/rad: the support leg's joints (400 drifts: late landings)
+KP_SWING = {"ankle": 5.0, "knee": 500.0, "hip": 500.0}  # N m/rad, the swing leg's
+KD_SWING = {"ankle": 0.05, "knee": 5.0, "hip": 5.0}     # N m s/rad (more damping is unstable at 1 kHz)
+KP_PITCH, KD_PITCH = 50.0, 2.0       # waist pitch
+KP_ROLL = 100.0   # N m/rad, waist roll: above the trunk's gravity stiffness m g l, about 26 N m/rad
+KD_ROLL = 29.0    # N m s/rad: KD / KP = 1 / w, so that at the edge the torque turns on the trunk's capture point
+COP_PER_ROLL_TORQUE = 0.0099  # m per N m: the sideways centre of pressure moves at once with the waist-roll torque
+COP_MARGIN = 0.001            # m inside the sole's side edges where the centre of pressure is held
+
+
+class Recovery:
+    """The recovery law: N m per joint name, added to the solved torques, the built-in feedback off."""
+
+    feedback, rate = False, 1000.0  # its gains are for the motion rate's instants
+
+    def __init__(self, sole):
+        self.edge = 0.5 * sole["width"] - COP_MARGIN  # m, the sideways centre of pressure allowed
+        self.roll = 0.0  # N m, the waist-roll torque answered last: the centre of pressure read includes it
+
+    def __call__(self, r):
+        reference = r["reference"]
+
+        def pd(joint, kp, kd):
+            return kp * (reference["q"][joint] - r["q"][joint]) + kd * (reference["qd"][joint] - r["qd"][joint])
+
+        out = {}
+        for side in ("right", "left"):
+            for part in ("ankle", "knee", "hip"):
+                joint = "%s_%s_pitch" % (side, part)
+                support = side == r["support_foot"]
+                out[joint] = pd(joint, KP_SUPPORT, KD_SUPPORT) if support else pd(joint, KP_SWING[part], KD_SWING[part])
+        out["waist_pitch"] = pd("waist_pitch", KP_PITCH, KD_PITCH)
+        # The roll PD's torque, unless the centre of pressure it would give, cop_y + c (tau - tau_last),
+        # passes the edge: then the torque that puts it on the edge.
+        wanted = pd("waist_roll", KP_ROLL, KD_ROLL)
+        cop_y = r["sole"]["cop"][1]
+        predicted = cop_y + COP_PER_ROLL_TORQUE * (wanted - self.roll)
+        if abs(predicted) > self.edge:
+            wanted = self.roll + (math.copysign(self.edge, predicted) - cop_y) / COP_PER_ROLL_TORQUE
+        out["waist_roll"] = self.roll = wanted
+        return out
+
+
+LAWS = {"assist": Assist, "recovery": Recovery}
+
+
+def run(url, rate, timing, seconds, token=None, on_miss="hold", law=None):
+    """Takes charge for `seconds` of simulated time with `law` (a law's instance: Assist(sole) if
+    none) at `rate` (the law's own if it has one); returns what it saw."""
+    law = law or Assist(sole_of(url))
+    rate = law.rate or rate
     connection = Connection(url, token)
-    connection.send({"type": "hello", "rate": rate, "timing": timing, "on_miss": on_miss, "feedback": True})
+    connection.send({"type": "hello", "rate": rate, "timing": timing, "on_miss": on_miss, "feedback": law.feedback})
     welcome = connection.receive()
     if welcome.get("type") != "welcome":
         connection.close()
@@ -153,9 +235,11 @@ def main():
     parser.add_argument("--timing", choices=("lock-step", "real-time"), default="lock-step")
     parser.add_argument("--seconds", type=float, default=10.0, help="simulated seconds to stay in charge")
     parser.add_argument("--token", help="the server's access token, if it has one")
+    parser.add_argument("--law", choices=sorted(LAWS), default="assist",
+                        help="assist (the built-in feedback on) or recovery (1 kHz, the feedback off)")
     args = parser.parse_args()
     try:
-        seen = run(args.url, args.rate, args.timing, args.seconds, args.token)
+        seen = run(args.url, args.rate, args.timing, args.seconds, args.token, law=LAWS[args.law](sole_of(args.url)))
     except (OSError, RuntimeError) as e:
         print("controller: %s" % e, file=sys.stderr)
         return 1

@@ -6,6 +6,7 @@ token, a fall told, and examples/controller.py walking the robot."""
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -230,12 +231,18 @@ class ExternalController(ServerTestCase):
         self.assertIsNone(self.server.process.poll())
 
     def test_the_example_controller_walks_the_robot_in_lock_step(self):
-        result = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "examples", "controller.py"), "--url",
-                                 "ws://127.0.0.1:%d/controller" % self.server.port, "--seconds", "5"],
-                                capture_output=True, text=True, timeout=120)
-        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        self.assertRegex(result.stdout, r"^1001 readings over 5\.00 s simulated")
-        self.wait_for_built_in()
+        # Each law at its rate: assist at --rate's 200 Hz, recovery at its own 1 kHz with the feedback off.
+        for law, seconds, readings in (("assist", 5, 1001), ("recovery", 3, 3001)):
+            with self.subTest(law=law):
+                result = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "examples", "controller.py"),
+                                         "--url", "ws://127.0.0.1:%d/controller" % self.server.port, "--seconds",
+                                         str(seconds), "--law", law], capture_output=True, text=True, timeout=120)
+                self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+                seen = re.match(r"(\d+) readings over %d\.00 s simulated" % seconds, result.stdout)
+                self.assertIsNotNone(seen, result.stdout)
+                # One reading a control period, give or take the last: the stop compares summed times.
+                self.assertLessEqual(abs(int(seen.group(1)) - readings), 1, result.stdout)
+                self.wait_for_built_in()
 
 
 class ControllerWithAToken(unittest.TestCase):

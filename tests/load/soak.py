@@ -130,7 +130,7 @@ class RestClient(Paced):
         gait = self.presets[name]
         if gait is not None and self.rng.random() < 0.5:
             got = json.loads(self.expect("GET", path, 200))
-            if got != {"name": name, "gait": gait}:
+            if (got["name"], got["gait"]) != (name, gait):
                 self.record.error("rest: preset changed", "%s: %r, expected %r" % (name, got, gait))
         elif gait is not None and self.rng.random() < 0.5:
             self.expect("DELETE", path, 204)

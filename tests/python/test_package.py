@@ -3,6 +3,7 @@ digit, the same refusals with the same messages; the sample arrays are views of 
 buffers; a sweep runs with the GIL released; grids keep their coordinates; the online stage
 steps from Python."""
 import gc
+import importlib.util
 import json
 import math
 import os
@@ -433,3 +434,47 @@ def test_a_fixed_speed_holds_l_over_t():
     for step in found.path:
         assert step["gait"].step_length == pytest.approx(0.25 * step["gait"].step_period, rel=FLOAT_REL)
     assert math.isclose(found.optimum.gait.step_length / found.optimum.gait.step_period, 0.25, rel_tol=FLOAT_REL)
+
+
+def example_controller():
+    """examples/controller.py as a module (it is a script, not a package's)."""
+    path = os.path.join(SOURCE, "examples", "controller.py")
+    spec = importlib.util.spec_from_file_location("example_controller", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def by_joint(readings, joints):
+    """Walk.take_control's readings (arrays in the actuated order) as /controller sends them (by joint name)."""
+    named = lambda values: dict(zip(joints, (float(v) for v in values)))  # noqa: E731
+    return {"support_foot": readings["support_foot"], "q": named(readings["q"]), "qd": named(readings["qd"]),
+            "reference": {"q": named(readings["reference"]["q"]), "qd": named(readings["reference"]["qd"])},
+            "sole": {"cop": [float(c) for c in readings["sole"]["cop"]]}}
+
+
+@pytest.mark.parametrize("push_at, impulse", [(1.7, 3.8), (1.8, 4.0), (1.8, 4.2)])
+def test_the_example_recovery_law_walks_on_after_a_push_the_built_in_feedback_cannot_hold(push_at, impulse):
+    # Sideways, towards the swing foot, spread over 0.2 s, early in the right foot's support (1.5 to
+    # 2.25 s): the same push at the same instant, with no noise; docs/online.md gives the physics.
+    model = bopbop.Model()
+    joints = list(model.joints)
+    example = example_controller()
+
+    def walk(law):
+        w = bopbop.Walk(model=model)
+        if law:
+            w.take_control(lambda r: law(by_joint(r, joints)), rate=law.rate, feedback=law.feedback)
+        w.advance(push_at)
+        w.push([0.0, impulse / 0.2, 0.0], 0.2)
+        frames = w.advance(3.5)
+        return w.status, frames
+
+    built_in, _ = walk(None)
+    assert built_in["tipping"], "the built-in feedback held this push: it is no test of recovery"
+    recovered, frames = walk(example.Recovery(model.sole))
+    assert not recovered["tipping"], recovered["tipping_reason"]
+    assert recovered["step"] >= 6  # four more steps walked after the push's step
+    # Walked, not held up: the pelvis went on forward, a step length a step.
+    pelvis = list(model.links).index("pelvis")
+    assert frames.link_position[-1, pelvis, 0] - frames.link_position[0, pelvis, 0] > 3 * 0.15
