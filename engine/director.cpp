@@ -141,6 +141,7 @@ struct Director::Impl {
   std::shared_ptr<const Model> simulated, toppling;
   std::shared_ptr<const ModelMismatch> mismatch;
   ControllerStatus controller_status;
+  std::shared_ptr<const ControllerSettings> controller_settings;  // the frames' copy, while external
 
   // The Drawer's watch, the simulated time it shows in display periods since the start or the
   // last reset: each tick adds the speed factor (simulated s = drawer_watch / display).
@@ -206,6 +207,7 @@ void Director::Impl::take_controller(const Command& c) {
   cycles_per_instant = std::lround(rates.motion / c.controller_settings.rate);
   controller_status.external = true;
   controller_status.settings = c.controller_settings;
+  controller_settings = std::make_shared<const ControllerSettings>(c.controller_settings);
   controller_status.answers = controller_status.misses = 0;
   motion().set_external(ExternalTorque{});
 }
@@ -222,6 +224,7 @@ void Director::Impl::release_controller(const std::string& reason) {
   motion().set_external(ExternalTorque{});
   controller_status.external = false;
   controller_status.released = reason;
+  controller_settings = nullptr;
 }
 
 // Before a motion cycle: at a control instant, the readings of the state reached for the
@@ -306,7 +309,7 @@ void Director::Impl::draw() {
   f.speed = speed;
   f.paused = paused;
   f.mismatch = mismatch;
-  f.external_control = controller_status.external;
+  f.controller = controller_settings;
   f.controller_misses = controller_status.misses;
 }
 

@@ -51,8 +51,9 @@ struct Frame {
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;
   std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
-  bool external_control = false;                  // an external controller is in charge
-  long controller_misses = 0;                     // its missed deadlines since it took charge
+  // The external controller's terms while one is in charge (null: the built-in control).
+  std::shared_ptr<const ControllerSettings> controller;
+  long controller_misses = 0;  // its missed deadlines since it took charge
 };
 
 /// A copy of the walk taken between two ticks: the modules under their watches, and the Drawer's.

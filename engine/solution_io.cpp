@@ -1,5 +1,6 @@
 #include "solution_io.hpp"
 
+#include "controller_port.hpp"
 #include "sensors.hpp"
 
 #include <nlohmann/json.hpp>
@@ -219,6 +220,51 @@ json noise_to_json(const SensorNoise& noise) {
   out["imu_rate_bias"] = {noise.imu_rate_bias.x(), noise.imu_rate_bias.y(), noise.imu_rate_bias.z()};
   out["seed"] = noise.seed;
   return out;
+}
+
+namespace {
+
+const char* timing_name(ControllerTiming t) { return t == ControllerTiming::lock_step ? "lock-step" : "real-time"; }
+const char* on_miss_name(OnMiss m) { return m == OnMiss::hold ? "hold" : "built-in"; }
+
+// One of two names; ParameterError naming the field otherwise.
+template <typename T>
+void choice_field(const json& object, const char* key, const char* a, T a_value, const char* b, T b_value, T& out) {
+  if (!object.contains(key)) return;
+  const json& v = object[key];
+  if (v == a)
+    out = a_value;
+  else if (v == b)
+    out = b_value;
+  else
+    throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
+}
+
+}  // namespace
+
+ControllerSettings controller_settings_from_json(const json& j) {
+  ControllerSettings s;
+  if (j.contains("rate")) {
+    if (!j["rate"].is_number()) throw ParameterError("rate", "rate must be a number of Hz");
+    s.rate = j["rate"].get<double>();
+  }
+  choice_field(j, "timing", "lock-step", ControllerTiming::lock_step, "real-time", ControllerTiming::real_time,
+               s.timing);
+  choice_field(j, "on_miss", "hold", OnMiss::hold, "built-in", OnMiss::built_in, s.on_miss);
+  if (j.contains("feedback")) {
+    if (!j["feedback"].is_boolean()) throw ParameterError("feedback", "feedback must be true or false");
+    s.feedback = j["feedback"].get<bool>();
+  }
+  if (j.contains("noise")) s.noise = noise_from_json(j["noise"]);
+  return s;
+}
+
+json controller_settings_to_json(const ControllerSettings& s) {
+  return {{"rate", s.rate},
+          {"timing", timing_name(s.timing)},
+          {"on_miss", on_miss_name(s.on_miss)},
+          {"feedback", s.feedback},
+          {"noise", noise_to_json(s.noise)}};
 }
 
 const std::vector<const char*> kSummaryFields = {"iterations",

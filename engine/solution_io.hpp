@@ -36,7 +36,8 @@ nlohmann::json body_to_json(const BodyParameters& body);
 ModelMismatch mismatch_from_json(const nlohmann::json& j);
 /// [{link, mass_scale, inertia_scale, com_shift}]. Throws nothing of its own.
 nlohmann::json mismatch_to_json(const ModelMismatch& mismatch);
-struct SensorNoise;  // sensors.hpp
+struct SensorNoise;         // sensors.hpp
+struct ControllerSettings;  // controller_port.hpp
 
 /// The sensors' noise (api.md, "WebSocket: /controller"): {encoder_angle, encoder_rate,
 /// encoder_resolution, cop, normal_force, imu_angle, imu_rate, imu_rate_bias: [x, y, z], seed},
@@ -46,6 +47,14 @@ struct SensorNoise;  // sensors.hpp
 SensorNoise noise_from_json(const nlohmann::json& j);
 /// Every field of `noise`. Throws nothing of its own.
 nlohmann::json noise_to_json(const SensorNoise& noise);
+/// An external controller's terms (api.md, "WebSocket: /controller", its hello): {rate (Hz), timing
+/// ("lock-step" or "real-time"), on_miss ("hold" or "built-in"), feedback, noise}, each optional.
+/// Not validated: validate(ControllerSettings) does it, with the ranges.
+/// @throws ParameterError naming the field: a value of the wrong type, a timing or on_miss of
+///   neither name, the noise as noise_from_json().
+ControllerSettings controller_settings_from_json(const nlohmann::json& j);
+/// Every field of `settings`. Throws nothing of its own.
+nlohmann::json controller_settings_to_json(const ControllerSettings& settings);
 /// "converged" and every kSummaryFields entry, in the units of Summary.
 nlohmann::json summary_to_json(const Summary& summary);
 /// The solved gait of api.md: gait, summary, support foot, frame, the joint names of `model`

@@ -29,40 +29,6 @@ JointValues values_of(const VecA& v) {
   return out;
 }
 
-const char* timing_name(ControllerTiming t) { return t == ControllerTiming::lock_step ? "lock-step" : "real-time"; }
-const char* on_miss_name(OnMiss m) { return m == OnMiss::hold ? "hold" : "built-in"; }
-
-// One of two names; ParameterError naming the field otherwise.
-template <typename T>
-void choice_field(const json& object, const char* key, const char* a, T a_value, const char* b, T b_value, T& out) {
-  if (!object.contains(key)) return;
-  const json& v = object[key];
-  if (v == a)
-    out = a_value;
-  else if (v == b)
-    out = b_value;
-  else
-    throw ParameterError(key, std::string(key) + " must be \"" + a + "\" or \"" + b + "\", got " + v.dump());
-}
-
-// The hello's settings (docs/api.md); the Director checks their ranges when it is posted.
-ControllerSettings settings_of(const json& hello) {
-  ControllerSettings s;
-  if (hello.contains("rate")) {
-    if (!hello["rate"].is_number()) throw ParameterError("rate", "rate must be a number of Hz");
-    s.rate = hello["rate"].get<double>();
-  }
-  choice_field(hello, "timing", "lock-step", ControllerTiming::lock_step, "real-time", ControllerTiming::real_time,
-               s.timing);
-  choice_field(hello, "on_miss", "hold", OnMiss::hold, "built-in", OnMiss::built_in, s.on_miss);
-  if (hello.contains("feedback")) {
-    if (!hello["feedback"].is_boolean()) throw ParameterError("feedback", "feedback must be true or false");
-    s.feedback = hello["feedback"].get<bool>();
-  }
-  if (hello.contains("noise")) s.noise = noise_from_json(hello["noise"]);
-  return s;
-}
-
 }  // namespace
 
 /// The Director's side of the client in charge: exchange() runs on the Director's thread and
@@ -211,7 +177,7 @@ void ControllerEndpoint::receive(http::StreamClient& client, std::string_view me
 void ControllerEndpoint::hello(http::StreamClient& client, const json& message) {
   ControllerSettings settings;
   try {
-    settings = settings_of(message);
+    settings = controller_settings_from_json(message);
   } catch (const ParameterError& e) {
     return refuse(client, e.field(), e.what());
   }
@@ -247,16 +213,12 @@ void ControllerEndpoint::hello(http::StreamClient& client, const json& message) 
     in_charge_ = &client;
     link_ = link;
   }
-  client.send({shared(json{
-      {"type", "welcome"},
-      {"rate", settings.rate},
-      {"timing", timing_name(settings.timing)},
-      {"on_miss", on_miss_name(settings.on_miss)},
-      {"feedback", settings.feedback},
-      {"noise", noise_to_json(settings.noise)},
-      {"motion_rate", context_.live.rates().motion},
-      {"torque_limit", kMaxControllerTorque},
-      {"joints", joints}}.dump())});
+  json welcome = controller_settings_to_json(settings);
+  welcome["type"] = "welcome";
+  welcome["motion_rate"] = context_.live.rates().motion;
+  welcome["torque_limit"] = kMaxControllerTorque;
+  welcome["joints"] = joints;
+  client.send({shared(welcome.dump())});
 }
 
 void ControllerEndpoint::tell(http::StreamClient& client, const std::string& field, const std::string& reason) {

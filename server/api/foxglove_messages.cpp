@@ -257,9 +257,10 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
       events_.push_back(f.paused ? WalkEvent{WalkEvent::pause, "paused"} : WalkEvent{WalkEvent::resume, "resumed"});
   }
   // Who drives and which robot is simulated: also on a recording's first frame, when not the defaults.
-  if (f.external_control != last_external_)
-    events_.push_back({WalkEvent::control, f.external_control ? "an external controller is in charge"
-                                                              : "the built-in control is in charge"});
+  if (f.controller != last_controller_)
+    events_.push_back({WalkEvent::control, f.controller ? "an external controller is in charge: " +
+                                                              controller_settings_to_json(*f.controller).dump()
+                                                        : "the built-in control is in charge"});
   if (f.mismatch != last_mismatch_)
     events_.push_back({WalkEvent::mismatch, f.mismatch ? "model error: the robot simulated differs from the model: " +
                                                              mismatch_to_json(*f.mismatch).dump()
@@ -269,7 +270,7 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
   last_tipping_ = f.tipping;
   last_pushed_ = pushed;
   last_paused_ = f.paused;
-  last_external_ = f.external_control;
+  last_controller_ = f.controller;
   last_mismatch_ = f.mismatch;
   return events_;
 }

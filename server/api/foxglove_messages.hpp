@@ -72,8 +72,9 @@ class FoxgloveWriter {
   std::string marks_;
   std::vector<WalkEvent> events_;
   long last_index_ = -1, last_step_ = 0;  // of the previous frame (-1: none yet)
-  bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false, last_external_ = false;
+  bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false;
   std::shared_ptr<const ModelMismatch> last_mismatch_;
+  std::shared_ptr<const ControllerSettings> last_controller_;
 };
 
 }  // namespace bopbop::api

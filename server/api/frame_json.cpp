@@ -23,7 +23,7 @@ std::string FrameWriter::state(const Frame& f) const {
   json.raw(",\"speed\":").number(f.speed);
   json.raw(",\"walk\":\"").raw(walk_state_name(f.walk)).raw("\"");
   json.raw(",\"tipping\":").boolean(f.tipping);
-  json.raw(",\"controller\":\"").raw(f.external_control ? "external" : "built-in").raw("\"");
+  json.raw(",\"controller\":\"").raw(f.controller ? "external" : "built-in").raw("\"");
   json.raw(",\"controller_misses\":").integer(f.controller_misses);
   json.raw(",\"q\":").by_name(joint_keys_, f.q);
   json.raw(",\"qd\":").by_name(joint_keys_, f.qd);

@@ -23,11 +23,7 @@ json controller_json(const ControllerStatus& c) {
            {"released", c.released},
            {"answers", c.answers},  // the one in charge's, else the last one's
            {"misses", c.misses}};
-  if (!c.external) return out;
-  out["rate"] = c.settings.rate;
-  out["timing"] = c.settings.timing == ControllerTiming::lock_step ? "lock-step" : "real-time";
-  out["on_miss"] = c.settings.on_miss == OnMiss::hold ? "hold" : "built-in";
-  out["feedback"] = c.settings.feedback;
+  if (c.external) out.update(controller_settings_to_json(c.settings));
   return out;
 }
 

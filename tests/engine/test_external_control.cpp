@@ -118,7 +118,7 @@ TEST(ExternalControl, ZeroTorquesWithTheFeedbackOnWalkExactlyAsTheBuiltInControl
     const Frame a = alone.tick(), b = driven.tick();
     ASSERT_EQ(a.q, b.q) << "tick " << tick;
     ASSERT_EQ(a.torque, b.torque) << "tick " << tick;
-    EXPECT_TRUE(b.external_control);
+    EXPECT_TRUE(b.controller);
   }
 }
 
@@ -155,7 +155,7 @@ TEST(ExternalControl, AReleasedControllerGivesTheTorquesBackToTheBuiltInControl)
                              ControllerSettings{}));
   const Frame f = walk_for(director, 3.0);
   EXPECT_FALSE(f.tipping) << director.status().tipping_reason;
-  EXPECT_FALSE(f.external_control);
+  EXPECT_FALSE(f.controller);
   const SimStatus s = director.status();
   EXPECT_FALSE(s.controller.external);
   EXPECT_EQ(s.controller.released, "it went away");

@@ -179,6 +179,12 @@ suite('recordings over REST', () => {
     assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: heavy })).status, 200);
     await until(async () => (await api(server, 'GET', '/api/recorder')).body.frames >= 90, { message: '90 frames' });
     assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: [] })).status, 200);
+    // An external controller in charge for a second of the recording: examples/controller.py, in real time.
+    const controller = spawnSync('/usr/bin/python3', [path.join(root, 'examples', 'controller.py'), '--url',
+      server.url.replace(/^http/, 'ws') + 'controller', '--timing', 'real-time', '--seconds', '1'], { encoding: 'utf8' });
+    assert.equal(controller.status, 0, controller.stderr);
+    await until(async () => (await api(server, 'GET', '/api/sim')).body.controller.in_charge === 'built-in',
+      { message: 'the built-in control back' });
     const stopped = await api(server, 'POST', '/api/recorder/stop');
     assert.equal(stopped.status, 201, JSON.stringify(stopped.body));
     assert.equal(stopped.body.name, 'walk-1');
@@ -199,6 +205,12 @@ suite('recordings over REST', () => {
     assert.ok(mismatch, `a mismatch event in ${events}`);
     assert.deepEqual(JSON.parse(mismatch.message.slice(mismatch.message.indexOf('['))),
       [{ link: 'trunk', mass_scale: 1.1, inertia_scale: 1.1, com_shift: [0, 0, 0] }]);
+    // So are the controller's terms, as its hello asked, and the built-in control's return.
+    const control = logs.filter((e) => e.event === 'control').map((e) => e.message);
+    assert.equal(control.length, 2, control.join('; '));
+    const terms = JSON.parse(control[0].slice(control[0].indexOf('{')));
+    assert.deepEqual([terms.rate, terms.timing, terms.feedback, terms.noise.seed], [200, 'real-time', true, 1]);
+    assert.equal(control[1], 'the built-in control is in charge');
     const csv = await download(server, 'walk-1', '?format=csv');
     assert.equal(csv.type, 'text/csv');
     const rows = parseCsv(decoder.decode(csv.bytes));
