@@ -11,6 +11,7 @@
 #include <deque>
 #include <iomanip>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -60,6 +61,9 @@ void check_command(const Command& c, double motion_rate) {
       return;
     case Command::take_control:
       if (c.controller) validate(c.controller_settings, motion_rate);
+      return;
+    case Command::set_noise:
+      if (c.noise) validate(*c.noise);
       return;
     default: return;
   }
@@ -116,6 +120,8 @@ struct Director::Impl {
   void execute(const Command& c);
   void take_controller(const Command& c);
   void control_instant();
+  void sense_for_feedback();
+  void restart_sensors();
   void release_controller(const std::string& reason);
   void take_mismatch(const Command& c);
   void count_solve(const Solution& gait);
@@ -140,6 +146,9 @@ struct Director::Impl {
   // which must live until the fall is over (the next reset or restart).
   std::shared_ptr<const Model> simulated, toppling;
   std::shared_ptr<const ModelMismatch> mismatch;
+  // The built-in feedback's own sensors, when they are noisy (Command::set_noise).
+  std::optional<Sensors> feedback_sensors;
+  std::shared_ptr<const SensorNoise> noise;
   ControllerStatus controller_status;
   std::shared_ptr<const ControllerSettings> controller_settings;  // the frames' copy, while external
 
@@ -180,7 +189,7 @@ void Director::Impl::execute(const Command& c) {
       motion().restart(c.plan.back());
       count_solve(*c.plan.back());
       restart_watches();
-      sensors.restart();
+      restart_sensors();
       toppling.reset();
       break;
     case Command::snapshot: c.snapshot_of->set_value(Snapshot{modules, drawer_watch, {simulated, toppling}}); break;
@@ -191,12 +200,29 @@ void Director::Impl::execute(const Command& c) {
     case Command::reset:
       motion().reset();
       restart_watches();
-      sensors.restart();
+      restart_sensors();
       toppling.reset();
       break;
     case Command::set_mismatch: take_mismatch(c); break;
     case Command::take_control: take_controller(c); break;
+    case Command::set_noise:
+      noise = c.noise;
+      feedback_sensors = noise ? std::optional<Sensors>(Sensors(*noise)) : std::nullopt;
+      motion().set_sensor_error({});
+      break;
   }
+}
+
+void Director::Impl::restart_sensors() {
+  sensors.restart();
+  if (feedback_sensors) feedback_sensors->restart();
+}
+
+// Before a motion cycle: what the built-in feedback's noisy sensors read wrong, held for the cycle.
+void Director::Impl::sense_for_feedback() {
+  if (!feedback_sensors || motion().fallen()) return;
+  const SensorReadings r = feedback_sensors->read(motion());
+  motion().set_sensor_error(SensorError{r.q - motion().q(), r.qd - motion().qd(), r.cop - motion().zmp()});
 }
 
 void Director::Impl::take_controller(const Command& c) {
@@ -272,7 +298,10 @@ void Director::Impl::restart_watches() {
 std::array<double, 2> Director::Impl::run_modules() {
   const double t0 = wall_seconds();
   if (!paused) drawer_watch += speed;
-  producer.motion.cycles += modules.run_motion(drawer_watch, [this] { control_instant(); });
+  producer.motion.cycles += modules.run_motion(drawer_watch, [this] {
+    sense_for_feedback();
+    control_instant();
+  });
   const double t1 = wall_seconds();
   producer.world.cycles += modules.run_world(drawer_watch);
   return {t1 - t0, wall_seconds() - t1};
@@ -309,6 +338,7 @@ void Director::Impl::draw() {
   f.speed = speed;
   f.paused = paused;
   f.mismatch = mismatch;
+  f.noise = noise;
   f.controller = controller_settings;
   f.controller_misses = controller_status.misses;
 }
@@ -338,6 +368,17 @@ void Director::Impl::publish() {
   s.plan_steps = motion().plan_steps();
   s.controller = controller_status;
   s.mismatch = mismatch;
+  s.noise = noise;
+}
+
+Command set_noise_command(const SensorNoise* noise) {
+  Command c;
+  c.kind = Command::set_noise;
+  if (noise) {
+    validate(*noise);
+    c.noise = std::make_shared<const SensorNoise>(*noise);
+  }
+  return c;
 }
 
 Command set_mismatch_command(const Model& model, const ModelMismatch& mismatch) {

@@ -51,6 +51,7 @@ struct Frame {
   double speed = 1.0;                         // the speed factor in force
   bool paused = false;
   std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
+  std::shared_ptr<const SensorNoise> noise;       // the built-in feedback's sensors' noise (null: none)
   // The external controller's terms while one is in charge (null: the built-in control).
   std::shared_ptr<const ControllerSettings> controller;
   long controller_misses = 0;  // its missed deadlines since it took charge
@@ -74,8 +75,22 @@ struct Command {
   ///               mismatched() of the Director's robot.model from `mismatch`), or, null, the model itself;
   ///   take_control  `controller` takes charge with `controller_settings` (ControllerPort), or, null,
   ///               the built-in control takes charge back;
+  ///   set_noise   from the next motion cycle, the built-in feedback reads its sensors with `noise`
+  ///               (encoders and the sole's pressure: sensors.hpp), or, null, the true state;
   ///   pause, resume, reset, speed (`speed_factor`), push (`force`, `duration`).
-  enum Kind { set_gait, restart, snapshot, pause, resume, reset, speed, push, take_control, set_mismatch } kind = pause;
+  enum Kind {
+    set_gait,
+    restart,
+    snapshot,
+    pause,
+    resume,
+    reset,
+    speed,
+    push,
+    take_control,
+    set_mismatch,
+    set_noise
+  } kind = pause;
   std::vector<std::shared_ptr<const Solution>> plan;    // set_gait, restart: solved gaits (solve off the loop)
   double speed_factor = 1.0;                            // speed: 0.1 to 4 (no unit)
   std::array<double, 3> force{};                        // push: N, world frame, on the trunk's mass centre
@@ -85,6 +100,7 @@ struct Command {
   ControllerSettings controller_settings;               // take_control: what it asked for
   std::shared_ptr<const Model> simulated;               // set_mismatch: the robot simulated, or null
   std::shared_ptr<const ModelMismatch> mismatch;        // set_mismatch: how it differs (for the status)
+  std::shared_ptr<const SensorNoise> noise;             // set_noise: the noise, or null for none
   /// Any kind, optional: called on the loop's thread at the end of the tick that took the
   /// command, once status() shows what it did (a REST answer is sent from it, so that the next
   /// read sees its own write). Keep it short: it runs inside the tick.
@@ -134,12 +150,17 @@ struct SimStatus {
   int plan_steps = 0;                    // steps until `next` is walked (0: none waits)
   ControllerStatus controller;
   std::shared_ptr<const ModelMismatch> mismatch;  // how the robot simulated differs from the model (null: it does not)
+  std::shared_ptr<const SensorNoise> noise;       // the built-in feedback's sensors' noise (null: none)
 };
 
 /// The set_mismatch command for a robot that differs from `model` as `mismatch` says (empty: the
 /// model itself), its robot made here, off the Director's loop.
 /// @throws ParameterError as mismatched() does, naming the entry's field.
 Command set_mismatch_command(const Model& model, const ModelMismatch& mismatch);
+
+/// The set_noise command for the built-in feedback's sensors with `noise`, or none (null), checked.
+/// @throws ParameterError as validate(SensorNoise) does, naming "noise.<field>".
+Command set_noise_command(const SensorNoise* noise);
 
 /// Commands the mailbox holds at most: post() throws MailboxFull beyond.
 constexpr std::size_t kMailboxCapacity = 1024;

@@ -97,6 +97,7 @@ void MotionCoordinator::start(std::shared_ptr<const Nominal> gait) {
   push_end_ = -kInfinity;
   sensing_ = BalanceSensing{};
   external_ = ExternalTorque{};
+  sensor_error_ = SensorError{};
   plan_.clear();
   walk_ = WalkState::walking;
   fall_.reset();
@@ -116,6 +117,11 @@ void MotionCoordinator::push(const Vec3& force, double duration) {
   push_force_ = force;
   push_end_ = time_ + duration;
   sample_fresh_ = false;  // the next step's first stage feels the push
+}
+
+void MotionCoordinator::set_sensor_error(const SensorError& error) {
+  sensor_error_ = error;
+  sample_fresh_ = false;  // the last sample's q̈ was for the torques of the readings before
 }
 
 void MotionCoordinator::set_external(const ExternalTorque& command) {
@@ -267,9 +273,10 @@ bool MotionCoordinator::evaluate(const NominalPoint& ref, bool pushed, const Vec
 
 // The torques of settings_.control at the state of `d` (the solved ones alone when an external
 // controller has switched the feedback off), plus what the external controller adds.
-bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q, const VecA& qd,
+bool MotionCoordinator::control_torques(const NominalPoint& ref, const VecA& q_true, const VecA& qd_true,
                                         const ForwardDynamicsData& d, VecA& torque, Vec2* commanded_zmp) const {
   const Control control = external_.feedback ? settings_.control : Control::open_loop;
+  const VecA q = q_true + sensor_error_.q, qd = qd_true + sensor_error_.qd;  // what the sensors read
   switch (control) {
     case Control::open_loop: torque = ref.torque; break;
     case Control::tracking: {
@@ -327,7 +334,7 @@ void MotionCoordinator::sample() {
     // does not model (a push). It corrects for it from this sample on, so the ZMP that counts is
     // the one of the corrected torques; the one before held for less than a motion cycle, in
     // which the foot could rock on its edge by a negligible angle (docs/online.md, "Balance").
-    sensing_.zmp_offset += zmp_from_floor_wrench(floor_wrench_) - commanded_zmp_;
+    sensing_.zmp_offset += zmp_from_floor_wrench(floor_wrench_) + sensor_error_.zmp - commanded_zmp_;
     if (!evaluate(ref, pushed, q_, qd_, current_, qdd_, torque_, &floor_wrench_, &commanded_zmp_))
       return end_walk(Fall::Cause::non_finite, "its motion became non-finite");
   }

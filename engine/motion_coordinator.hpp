@@ -52,6 +52,14 @@ struct OnlineSettings {
 /// What an external controller adds (engine/sensors.hpp gives it what it reads): torques on top of
 /// the solved ones, held until the next change (zero-order hold), with or without the built-in
 /// feedback of OnlineSettings::control.
+/// What the built-in feedback's sensors read wrong this motion cycle (sensors.hpp: the readings
+/// less the truth), held over the cycle: the feedback computes with q + q, q̇ + qd and the sensed
+/// ZMP + zmp. All zero: it reads the true state.
+struct SensorError {
+  VecA q = VecA::Zero(), qd = VecA::Zero();  // rad, rad/s, actuated order
+  Vec2 zmp = Vec2::Zero();                   // m, support-foot frame
+};
+
 struct ExternalTorque {
   VecA added = VecA::Zero();  // N m, actuated order
   bool feedback = true;       // false: P = P_ff + added, the built-in feedback off
@@ -119,6 +127,9 @@ class MotionCoordinator {
   /// it began with. Throws nothing.
   void simulate(const Model* simulated);
   const ExternalTorque& external() const { return external_; }
+  /// From the next motion cycle, the built-in feedback reads with `error` (noisy sensors); zero
+  /// after a reset or restart. Throws nothing.
+  void set_sensor_error(const SensorError& error);
   /// The walk ends (BopBop World: a stumble) for `cause`, `what` saying it in words; no-op after a fall.
   void stop(Fall::Cause cause, const std::string& what);
 
@@ -246,6 +257,7 @@ class MotionCoordinator {
   Vec3 push_force_ = Vec3::Zero();
   double push_end_ = -std::numeric_limits<double>::infinity();
   ExternalTorque external_;
+  SensorError sensor_error_;
   BalanceSensing sensing_;  // the balance controller's ZMP correction, from the last sample
   WalkState walk_ = WalkState::walking;
   std::optional<Fall> fall_;

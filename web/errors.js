@@ -16,7 +16,7 @@ export function inPageTerms(message) {
 // Where a field's message goes inside `section`: the element marked data-field="NAME", else the
 // general line (data-field="").
 function slotFor(section, field) {
-  const base = field.replace(/\[\d+\].*$/, '');  // zmp_schedule[2].x -> zmp_schedule
+  const base = field.replace(/(\[\d+\]|\.).*$/, '');  // zmp_schedule[2].x -> zmp_schedule, noise.cop -> noise
   const holder = (field && section.querySelector(`[data-field="${CSS.escape(base)}"]`)) || null;
   return holder?.querySelector('.error') ?? holder?.closest('.field')?.querySelector('.error')
     ?? section.querySelector('.error[data-field=""]');

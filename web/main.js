@@ -16,6 +16,7 @@ import { GroundMarks } from './marks.js';
 import { Metrics } from './metrics.js';
 import { BodyControls } from './body.js';
 import { ModelErrorControls } from './model_error.js';
+import { SensorNoiseControls } from './sensor_noise.js';
 import { LivePlots } from './plots.js';
 import { Presets } from './presets.js';
 import { Preview } from './preview.js';
@@ -252,6 +253,7 @@ class Controls {
     this.recordings = new Recordings($('recordings'), $('scene'), (recording, name) => this.onReplay(recording, name));
     this.sim = new SimControls($('sim'), openapi);
     this.modelError = new ModelErrorControls($('model-error'), model);
+    this.sensorNoise = new SensorNoiseControls($('sensor-noise'));
     this.body = new BodyControls($('body'));
     this.fall = new FallNotice($('tipping'), () => this.sim.reset());
     this.paperFigures = new PaperFigures($('paper-figures'), $('paper-status'));

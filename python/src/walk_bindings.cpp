@@ -177,6 +177,12 @@ class PyWalk {
     post(set_mismatch_command(model_.robot->model, m));
   }
 
+  void set_noise(const py::object& noise) {
+    if (noise.is_none()) return post(set_noise_command(nullptr));
+    const SensorNoise n = noise_from_json(to_json(noise));
+    post(set_noise_command(&n));
+  }
+
   void post(Command command) {
     std::lock_guard<std::mutex> lock(mutex_);
     director_->post(std::move(command));
@@ -212,6 +218,7 @@ class PyWalk {
                                  py::arg("answers") = s.controller.answers, py::arg("misses") = s.controller.misses,
                                  py::arg("released") = s.controller.released);
     out["mismatch"] = s.mismatch ? to_python(mismatch_to_json(*s.mismatch)) : py::list();
+    out["noise"] = s.noise ? to_python(noise_to_json(*s.noise)) : py::object(py::none());
     return out;
   }
 
@@ -301,12 +308,16 @@ with (api.md "Model uncertainty"); ParameterError names a bad field.)")
            "the solved ones: 8 numbers or {joint: N m}, each within 500 N m. feedback=False switches the built-in\n"
            "feedback off; noise={...} as /controller's hello (api.md). What it raises ends its charge and is raised\n"
            "again from advance(). None gives the torques back to the built-in control.")
+      .def("set_noise", &PyWalk::set_noise, py::arg("noise"),
+           "From the next tick, the built-in feedback reads its sensors with this noise ({encoder_angle,\n"
+           "encoder_rate, encoder_resolution, cop, seed, ...} as /controller's hello, api.md; None: the true\n"
+           "state); a reset restarts the seeded numbers.")
       .def("set_mismatch", &PyWalk::set_mismatch, py::arg("mismatch"),
            "From the next tick, the robot simulated differs from the model as `mismatch` says ([] or None: it does "
            "not).")
       .def_property_readonly("status", &PyWalk::status,
                              "{'time', 'step', 'support_foot', 'tipping', 'tipping_reason', 'gait', 'pending',\n"
-                             "'controller': {'in_charge', 'answers', 'misses', 'released'}, 'mismatch'}");
+                             "'controller': {'in_charge', 'answers', 'misses', 'released'}, 'mismatch', 'noise'}");
 }
 
 }  // namespace bopbop::python

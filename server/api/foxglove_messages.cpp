@@ -261,6 +261,10 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
     events_.push_back({WalkEvent::control, f.controller ? "an external controller is in charge: " +
                                                               controller_settings_to_json(*f.controller).dump()
                                                         : "the built-in control is in charge"});
+  if (f.noise != last_noise_)
+    events_.push_back(
+        {WalkEvent::noise, f.noise ? "sensor noise: the built-in feedback reads " + noise_to_json(*f.noise).dump()
+                                   : "sensor noise cleared: the built-in feedback reads the true state"});
   if (f.mismatch != last_mismatch_)
     events_.push_back({WalkEvent::mismatch, f.mismatch ? "model error: the robot simulated differs from the model: " +
                                                              mismatch_to_json(*f.mismatch).dump()
@@ -271,6 +275,7 @@ const std::vector<WalkEvent>& FoxgloveWriter::events(const Frame& f,
   last_pushed_ = pushed;
   last_paused_ = f.paused;
   last_controller_ = f.controller;
+  last_noise_ = f.noise;
   last_mismatch_ = f.mismatch;
   return events_;
 }
@@ -291,8 +296,8 @@ WalkEvent FoxgloveWriter::gait_taken(const Solution& gait) {
 }
 
 std::string FoxgloveWriter::event(const WalkEvent& event, const Frame& f) {
-  static const char* const kNames[] = {"step",  "push",   "tipping", "reset",   "gait",
-                                       "pause", "resume", "control", "mismatch"};
+  static const char* const kNames[] = {"step",  "push",   "tipping", "reset",    "gait",
+                                       "pause", "resume", "control", "mismatch", "noise"};
   static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2, 2, 3};  // foxglove.LogLevel: info, warning, error
   return nlohmann::json{{"timestamp", time_json(f.time)},
                         {"level", kLevels[event.kind]},

@@ -19,7 +19,7 @@ std::uint64_t foxglove_time(double seconds);
 
 /// Something that happened in the walk, found by comparing a frame with the one before it.
 struct WalkEvent {
-  enum Kind { step, push, tipping, reset, gait, pause, resume, control, mismatch } kind = step;
+  enum Kind { step, push, tipping, reset, gait, pause, resume, control, mismatch, noise } kind = step;
   std::string message;
 };
 
@@ -75,6 +75,7 @@ class FoxgloveWriter {
   bool last_tipping_ = false, last_pushed_ = false, last_paused_ = false;
   std::shared_ptr<const ModelMismatch> last_mismatch_;
   std::shared_ptr<const ControllerSettings> last_controller_;
+  std::shared_ptr<const SensorNoise> last_noise_;
 };
 
 }  // namespace bopbop::api

@@ -42,7 +42,8 @@ json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
           {"gait_pending", s.next != nullptr},
           {"pending_steps", s.plan_steps},
           {"controller", controller_json(s.controller)},
-          {"mismatch", s.mismatch ? mismatch_to_json(*s.mismatch) : json::array()}};
+          {"mismatch", s.mismatch ? mismatch_to_json(*s.mismatch) : json::array()},
+          {"noise", s.noise ? noise_to_json(*s.noise) : json(nullptr)}};
 }
 
 // Posts `commands` and answers 200 once the loop has taken every one of them (at its next display
@@ -69,8 +70,9 @@ void get_sim(ApiContext& context, Call& call) {
 }
 
 std::vector<Command> sim_commands(const json& body, const Model& model) {
-  only_fields(body, {"paused", "speed", "mismatch"});
-  if (body.empty()) throw invalid("", "give paused (true or false), speed (0.1 to 4), mismatch, or more than one");
+  only_fields(body, {"paused", "speed", "mismatch", "noise"});
+  if (body.empty())
+    throw invalid("", "give paused (true or false), speed (0.1 to 4), mismatch, noise, or more than one");
   if (body.contains("paused") && !body.at("paused").is_boolean())
     throw invalid("paused", std::string("paused must be true or false, got ") + body.at("paused").type_name());
   std::vector<Command> commands;
@@ -82,6 +84,11 @@ std::vector<Command> sim_commands(const json& body, const Model& model) {
   }
   if (body.contains("mismatch"))  // ParameterError naming mismatch[i].field for a bad one
     commands.push_back(set_mismatch_command(model, mismatch_from_json(body.at("mismatch"))));
+  if (body.contains("noise")) {  // ParameterError naming noise.field for a bad one
+    const json& noise = body.at("noise");
+    const SensorNoise n = noise.is_null() ? SensorNoise{} : noise_from_json(noise);
+    commands.push_back(set_noise_command(noise.is_null() ? nullptr : &n));
+  }
   if (body.contains("paused")) {
     Command pause;
     pause.kind = body.at("paused").get<bool>() ? Command::pause : Command::resume;

@@ -9,6 +9,7 @@
 #include "api/recording_files.hpp"
 #include "engine/director.hpp"
 #include "engine/model_mismatch.hpp"
+#include "engine/sensors.hpp"
 #include "engine/solution_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace bopbop::cli {
@@ -30,25 +32,41 @@ struct WalkOptions {
   std::string record;  // FILE.mcap, or empty
   GaitParameters gait;
   DirectorRates rates;
-  ModelMismatch mismatch;  // how the simulated robot differs from the model (--mismatch)
+  ModelMismatch mismatch;            // how the simulated robot differs from the model (--mismatch)
+  std::optional<SensorNoise> noise;  // the built-in feedback's sensors' noise (--noise)
 };
 
-// --mismatch: a JSON array, given inline (it starts with '[') or as a file.
-ModelMismatch mismatch_flag(const Arguments& args) {
-  if (!args.has("mismatch")) return {};
-  std::string text = args.text("mismatch");
-  if (text.rfind('[', 0) != 0) {
+// A flag's JSON, given inline (it starts with `opener`) or as a file, made into a T by `from`,
+// which may check it: what it throws is the flag's usage error.
+template <class T, class From>
+T json_flag(const Arguments& args, const std::string& name, char opener, From from) {
+  std::string text = args.text(name);
+  if (text.rfind(opener, 0) != 0) {
     std::ifstream in(text);
-    if (!in) throw UsageError("--mismatch: cannot read " + text);
+    if (!in) throw UsageError("--" + name + ": cannot read " + text);
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   try {
-    return mismatch_from_json(nlohmann::json::parse(text));
+    return from(nlohmann::json::parse(text));
   } catch (const nlohmann::json::exception& e) {
-    throw UsageError("--mismatch: not JSON: " + std::string(e.what()));
+    throw UsageError("--" + name + ": not JSON: " + std::string(e.what()));
   } catch (const ParameterError& e) {
-    throw UsageError("--mismatch: " + std::string(e.what()));
+    throw UsageError("--" + name + ": " + std::string(e.what()));
   }
+}
+
+ModelMismatch mismatch_flag(const Arguments& args) {
+  if (!args.has("mismatch")) return {};
+  return json_flag<ModelMismatch>(args, "mismatch", '[', [](const nlohmann::json& j) { return mismatch_from_json(j); });
+}
+
+std::optional<SensorNoise> noise_flag(const Arguments& args) {
+  if (!args.has("noise")) return std::nullopt;
+  return json_flag<SensorNoise>(args, "noise", '{', [](const nlohmann::json& j) {
+    SensorNoise noise = noise_from_json(j);
+    validate(noise);
+    return noise;
+  });
 }
 
 WalkOptions walk_options(const Arguments& args) {
@@ -67,6 +85,7 @@ WalkOptions walk_options(const Arguments& args) {
   o.rates.motion = args.number("rate-motion", DirectorRates::kMotion, "Hz");
   o.rates.world = args.number("rate-world", DirectorRates::kWorld, "Hz");
   o.mismatch = mismatch_flag(args);
+  o.noise = noise_flag(args);
   return o;
 }
 
@@ -81,6 +100,7 @@ class CsvFrames {
          << "# body: " << model.description << "\n";
     if (!o.mismatch.empty())
       out_ << "# mismatch (the robot simulated, against the model): " << mismatch_to_json(o.mismatch).dump() << "\n";
+    if (o.noise) out_ << "# noise (the built-in feedback's sensors): " << noise_to_json(*o.noise).dump() << "\n";
     out_ << "# world frame: x forward, y left, z up; m, rad, W; link orientations are unit quaternions w x y z;"
             " time is the simulated state's\n";
     out_ << "index,time,step,support,tipping,power,zmp_x,zmp_y,zmp_z,com_x,com_y,com_z,pen_x,pen_y,pen_z";
@@ -176,6 +196,7 @@ int run_walk(const Arguments& args) {
     throw UsageError("--mismatch: " + std::string(e.what()));
   }
   Director director(robot, gait, o.rates, Control::balance, o.mismatch.empty() ? nullptr : &simulated);
+  if (o.noise) director.post(set_noise_command(&*o.noise));  // taken at the first tick
   std::unique_ptr<McapFrames> record;
   if (!o.record.empty()) record = std::make_unique<McapFrames>(robot, o);
   bool walked;
@@ -214,6 +235,11 @@ SubcommandEntry walk_subcommand() {
         {"mismatch", "JSON|FILE.json",
          "model uncertainty: the simulated robot's links differ from the model's, [{link, mass_scale, "
          "inertia_scale, com_shift: [x, y, z] m}], inline or in a file",
+         "none"},
+        {"noise", "JSON|FILE.json",
+         "sensor noise: the built-in feedback reads its encoders and the sole's pressure with it, {encoder_angle "
+         "(rad), "
+         "encoder_rate (rad/s), encoder_resolution (rad), cop (m), seed}, inline or in a file",
          "none"},
         kModelsFlag,
         kBodyFlag,

@@ -127,6 +127,27 @@ class Session(ServerTestCase):
         self.assertEqual(status, 200, cleared)
         self.assertEqual(cleared["sim"]["mismatch"], [])
 
+    def test_sensor_noise_set_on_the_live_walk_is_walked_shown_and_cleared(self):
+        noise = {"encoder_angle": 0.0005, "encoder_rate": 0.005, "cop": 0.002, "seed": 9}
+        self.assertEqual(self.server.json("POST", "/api/sim/reset")[0], 200)
+        status, answer = self.server.json("PUT", "/api/sim", {"noise": noise})
+        self.assertEqual(status, 200, answer)
+        self.assertEqual({k: answer["sim"]["noise"][k] for k in noise}, noise)
+        self.assertEqual(answer["sim"]["noise"]["imu_rate"], 0.0)  # the fields not given are no noise
+        self.assertEqual(self.sim()["noise"], answer["sim"]["noise"])  # read your writes
+        walked = sim_when(self.server, "three steps on noisy sensors", lambda s: s["step"] >= 3 or s["tipping"])
+        self.assertEqual(walked["walk"], "walking", walked["tipping_reason"])
+        for bad, field in (({"cop": 1}, "noise.cop"), ({"gps": 1}, "noise.gps"), ({"seed": -1}, "noise.seed"),
+                           ([0.1], "noise")):
+            status, error = self.server.json("PUT", "/api/sim", {"noise": bad, "speed": 2})
+            self.assertEqual(status, 400, error)
+            self.assertEqual(error["error"]["field"], field)
+            self.assertEqual(self.sim()["speed"], 1)  # nothing of the refused change is taken
+        self.assertEqual(self.sim()["noise"], answer["sim"]["noise"])
+        status, cleared = self.server.json("PUT", "/api/sim", {"noise": None})
+        self.assertEqual(status, 200, cleared)
+        self.assertIsNone(cleared["sim"]["noise"])
+
     def test_from_reset_starts_the_new_gait_now(self):
         before = sim_when(self.server, "some walking", lambda s: s["time"] > 0.5)
         status, answer = self.server.json("PUT", "/api/gait?from=reset", {"step_length": 0.25})

@@ -261,8 +261,8 @@ def test_the_gil_is_released_during_a_sweep():
 
 # ---- the online stage -----------------------------------------------------------------------
 
-def cli_walk_frames(steps):
-    _, out, _ = cli("walk", "--steps", str(steps), "--format", "csv")
+def cli_walk_frames(steps, *flags):
+    _, out, _ = cli("walk", "--steps", str(steps), "--format", "csv", *flags)
     rows = [line for line in out.splitlines() if not line.startswith("#")]
     header = rows[0].split(",")
     return header, [row.split(",") for row in rows[1:]]
@@ -339,6 +339,30 @@ def test_a_mismatch_set_on_a_walk_takes_effect_and_none_goes_back():
     with pytest.raises(bopbop.ParameterError) as refused:
         walk.set_mismatch([{"link": "tail"}])
     assert refused.value.field == "mismatch[0].link"
+
+
+def test_sensor_noise_on_the_feedback_walks_as_bopbop_walk_noise_and_the_same_seed_again():
+    noise = {"encoder_angle": 0.0005, "encoder_rate": 0.005, "cop": 0.002, "seed": 11}
+    header, rows = cli_walk_frames(2, "--noise", json.dumps(noise))
+    column = {name: i for i, name in enumerate(header)}
+    walks = [bopbop.Walk() for _ in range(3)]
+    for walk, seed in zip(walks, (11, 11, 12)):
+        walk.set_noise(dict(noise, seed=seed))
+    first, again, other = (walk.advance(len(rows) / 60.0) for walk in walks)
+    assert walks[0].status["noise"]["seed"] == 11
+    for k in (len(rows) // 2, len(rows) - 1):  # the CLI, in a process of its own, read the same noise
+        for i, joint in enumerate(first.joints):
+            assert first.q[k, i] == pytest.approx(float(rows[k][column["q:" + joint]]), rel=WALK_CSV_REL,
+                                                  abs=WALK_CSV_ABS)
+    assert numpy.array_equal(first.q, again.q) and not numpy.array_equal(first.q, other.q)
+    plain = bopbop.Walk().advance(len(rows) / 60.0)
+    assert numpy.abs(first.q - plain.q).max() > 1e-4  # rad: the feedback read the noise
+    walks[0].set_noise(None)
+    walks[0].advance(0.1)
+    assert walks[0].status["noise"] is None
+    with pytest.raises(bopbop.ParameterError) as refused:
+        walks[0].set_noise({"cop": 1.0})
+    assert refused.value.field == "noise.cop"
 
 
 def test_a_python_controller_adding_nothing_walks_as_the_built_in_control_and_reads_the_sensors():

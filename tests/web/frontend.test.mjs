@@ -843,6 +843,32 @@ describe('BopBop in the browser', () => {
       { timeout: 20000, message: 'the reference body back' });
     await robotDrawn(page);
   });
+  test('sensor noise set from the Simulation card is read by the feedback and shown, a bad one is refused by its field, and Clear ends it', async () => {
+    await live();
+    const now = () => text('#noise-now');
+    await page.locator('#noise-angle').fill('0.5');
+    await page.locator('#noise-rate').fill('5');
+    await page.locator('#noise-cop').fill('2');
+    await page.locator('#noise-seed').fill('7');
+    await page.locator('#noise-set').click();
+    await until(async () => (await now()) === 'encoders 0.5 mrad, 5 mrad/s; pressure 2 mm; seed 7', { message: 'the noise shown' });
+    const { body: sim } = await api(server, 'GET', '/api/sim');
+    assert.deepEqual([sim.noise.encoder_angle, sim.noise.encoder_rate, sim.noise.cop, sim.noise.seed], [0.0005, 0.005, 0.002, 7]);
+    const t0 = await hudTime();
+    await until(async () => (await hudTime()) > t0 + 1, { message: 'a second walked on noisy sensors' });
+    assert.ok(await page.locator('#tipping').isHidden());
+
+    await page.locator('#noise-cop').fill('80');
+    await page.locator('#noise-set').click();
+    await until(async () => (await page.locator('#noise-cop').getAttribute('aria-invalid')) === 'true',
+      { message: 'the pressure noise marked invalid' });
+    assert.match(await text('#sensor-noise .error'), /0 and 0\.05/);
+    assert.equal((await api(server, 'GET', '/api/sim')).body.noise.seed, 7);  // the refused one changed nothing
+
+    await page.locator('#noise-clear').click();
+    await until(async () => (await now()) === 'none', { message: 'the noise cleared' });
+    assert.equal((await api(server, 'GET', '/api/sim')).body.noise, null);
+  });
   test('a model error set from the Simulation card is walked and shown, a bad one is refused by its field, and Clear ends it', async () => {
     await live();
     const now = () => text('#mismatch-now');

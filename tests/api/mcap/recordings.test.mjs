@@ -178,7 +178,7 @@ suite('recordings over REST', () => {
     const heavy = [{ link: 'trunk', mass_scale: 1.1 }];
     assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: heavy })).status, 200);
     await until(async () => (await api(server, 'GET', '/api/recorder')).body.frames >= 90, { message: '90 frames' });
-    assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: [] })).status, 200);
+    assert.equal((await api(server, 'PUT', '/api/sim', { mismatch: [], noise: { cop: 0.001, seed: 5 } })).status, 200);
     // An external controller in charge for a second of the recording: examples/controller.py, in real time.
     const controller = spawnSync('/usr/bin/python3', [path.join(root, 'examples', 'controller.py'), '--url',
       server.url.replace(/^http/, 'ws') + 'controller', '--timing', 'real-time', '--seconds', '1'], { encoding: 'utf8' });
@@ -211,6 +211,11 @@ suite('recordings over REST', () => {
     const terms = JSON.parse(control[0].slice(control[0].indexOf('{')));
     assert.deepEqual([terms.rate, terms.timing, terms.feedback, terms.noise.seed], [200, 'real-time', true, 1]);
     assert.equal(control[1], 'the built-in control is in charge');
+    // And the noise the built-in feedback read, with its seed.
+    const noise = logs.find((e) => e.event === 'noise');
+    assert.ok(noise, `a noise event in ${events}`);
+    const read = JSON.parse(noise.message.slice(noise.message.indexOf('{')));
+    assert.deepEqual([read.cop, read.seed, read.encoder_angle], [0.001, 5, 0]);
     const csv = await download(server, 'walk-1', '?format=csv');
     assert.equal(csv.type, 'text/csv');
     const rows = parseCsv(decoder.decode(csv.bytes));
