@@ -192,16 +192,21 @@ void FoxgloveServer::set_parameters(http::StreamClient& client, const json& mess
   ParameterBodies bodies;
   std::vector<Command> sim;
   GaitRequest gait;
+  const std::shared_ptr<const Robot> robot = context_.live.robot();  // a model error is made from its model
   try {
     bodies = parameter_bodies(message.contains("parameters") ? message["parameters"] : json());
-    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim, context_.robot()->model);
+    if (!bodies.sim.empty()) sim = sim_commands(bodies.sim, robot->model);
     if (!bodies.gait.empty()) gait = gait_request(context_, bodies.gait);
   } catch (...) {
     return answer(client, id, answer_for(std::current_exception(), {0, "setParameters", "/foxglove"}), {});
   }
   const json accepted = bodies.values();
   if (bodies.gait.empty()) {
-    for (const Command& command : sim) context_.live.post(command);
+    try {
+      for (const Command& command : sim) context_.live.post(command, robot.get());
+    } catch (...) {
+      return answer(client, id, answer_for(std::current_exception(), {0, "setParameters", "/foxglove"}), {});
+    }
     return answer(client, id, http::json_response(202, json::object()), accepted);
   }
   // Solved on a worker as PUT /api/gait is; the simulation's change is posted only once the gait
@@ -217,9 +222,9 @@ void FoxgloveServer::set_parameters(http::StreamClient& client, const json& mess
     });
   };
   try {
-    context_.workers.solve(line, respond, [this, gait, sim] {
+    context_.workers.solve(line, respond, [this, gait, sim, robot] {
       http::ApiResponse response = walk_gait(context_, gait, "setParameters");
-      for (const Command& command : sim) context_.live.post(command);
+      for (const Command& command : sim) context_.live.post(command, robot.get());
       return response;
     });
   } catch (...) {

@@ -164,6 +164,12 @@ void check_body(const std::shared_ptr<const Robot>& walked, const Robot* on) {
 
 }  // namespace
 
+void LiveSimulation::post(Command command, const Robot* on) {
+  const std::shared_ptr<Walk> walk = this->walk();
+  check_body(walk->robot, on);
+  walk->director.post(std::move(command));
+}
+
 void LiveSimulation::apply(Command command, std::string announcement, const Robot* on) {
   auto taken = std::make_shared<std::promise<void>>();
   std::future<void> done = taken->get_future();

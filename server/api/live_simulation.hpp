@@ -49,8 +49,10 @@ class LiveSimulation {
   void change_body(const std::shared_ptr<const Robot>& robot, std::shared_ptr<const Solution> gait,
                    const std::function<void()>& while_stopped);
 
-  /// To the Director's mailbox. @throws ParameterError naming the field of a bad value, MailboxFull.
-  void post(Command command) { walk()->director.post(std::move(command)); }
+  /// To the Director's mailbox; `on`, when given, the body the command was made for (a model
+  /// error is made from the body's model), as apply()'s.
+  /// @throws ParameterError naming the field of a bad value, MailboxFull, ApiError 409 body_changed.
+  void post(Command command, const Robot* on = nullptr);
   /// post(), then waits until the loop has taken the command and status() shows it (a tick, a
   /// display period at most behind the mailbox's other commands): what a worker answering a
   /// change calls, so that its client's next read sees the change. `announcement`, if not empty,

@@ -49,7 +49,8 @@ json sim_json(const SimStatus& s, std::optional<double> auto_reset_in) {
 // Posts `commands` and answers 200 once the loop has taken every one of them (at its next display
 // tick), with the walk's state then: a read after the answer sees the change (read your writes).
 // No thread waits: the last command taken sends the answer from the loop's thread.
-void apply_then_answer(ApiContext& context, Call& call, std::vector<Command> commands, const json& applied) {
+void apply_then_answer(ApiContext& context, Call& call, std::vector<Command> commands, const json& applied,
+                       const Robot* on = nullptr) {
   auto left = std::make_shared<std::atomic<std::size_t>>(commands.size());
   const http::Responder respond = call.respond;
   LiveSimulation& live = context.live;
@@ -59,7 +60,7 @@ void apply_then_answer(ApiContext& context, Call& call, std::vector<Command> com
         respond(
             http::json_response(200, {{"applied", applied}, {"sim", sim_json(live.status(), live.auto_reset_in())}}));
     };
-    live.post(std::move(command));
+    live.post(std::move(command), on);
   }
 }
 
@@ -99,7 +100,8 @@ std::vector<Command> sim_commands(const json& body, const Model& model) {
 
 void put_sim(ApiContext& context, Call& call) {
   const json body = http::json_body(call.request, true);
-  apply_then_answer(context, call, sim_commands(body, context.robot()->model), body);
+  const std::shared_ptr<const Robot> robot = context.live.robot();  // a model error is made from its model
+  apply_then_answer(context, call, sim_commands(body, robot->model), body, robot.get());
 }
 
 void post_reset(ApiContext& context, Call& call) {

@@ -92,6 +92,10 @@ class Body(ServerTestCase):
         status, answer = self.put_body({"parameters": TALL})
         self.assertEqual((status, answer["error"]["code"]), (409, "recording_running"))
         self.assertEqual(self.server.json("GET", "/api/body")[1], before)
+        for _ in range(100):  # a recording of no frame is not kept: one frame at least (60 a second)
+            if self.server.json("GET", "/api/recorder")[1]["frames"] > 0:
+                break
+            time.sleep(0.05)
         self.assertEqual(self.server.json("POST", "/api/recorder/stop")[0], 201)
         self.assertEqual(self.put_body({"parameters": TALL})[0], 200)
 

@@ -43,6 +43,10 @@ describe('BopBop in the browser', () => {
     return screenshot(page.locator('#scene'), name);
   };
 
+  // The Simulation card's folded "imperfect world" part (model error, sensor noise), opened.
+  const openImperfect = async () => {
+    if (!(await page.locator('#imperfect').evaluate((d) => d.open))) await page.locator('#imperfect > summary').click();
+  };
   // What most tests start from: the Live tab at the usual size with the robot drawn, the walk
   // running at real time and not tipped, and the page showing it; `camera` chosen if given.
   const live = async ({ camera } = {}) => {
@@ -845,6 +849,7 @@ describe('BopBop in the browser', () => {
   });
   test('sensor noise set from the Simulation card is read by the feedback and shown, a bad one is refused by its field, and Clear ends it', async () => {
     await live();
+    await openImperfect();
     const now = () => text('#noise-now');
     await page.locator('#noise-angle').fill('0.5');
     await page.locator('#noise-rate').fill('5');
@@ -871,6 +876,7 @@ describe('BopBop in the browser', () => {
   });
   test('a model error set from the Simulation card is walked and shown, a bad one is refused by its field, and Clear ends it', async () => {
     await live();
+    await openImperfect();
     const now = () => text('#mismatch-now');
     await page.locator('#mismatch-link').selectOption('trunk');
     await page.locator('#mismatch-mass').fill('1.15');
