@@ -15,8 +15,9 @@ solved ones. Two laws:
   of pressure back towards the sole's middle when the pressure sensor shows it near the toe or
   the heel.
 - recovery (1 kHz, the built-in feedback off): joint PD tracking of the reference, and on the
-  waist roll, the trunk's balance, a PD whose torque is limited so that the centre of pressure it
-  will give stays 1 mm inside the sole's side edges. It recovers from sideways pushes the
+  waist roll, the trunk's balance, a PD on the encoder's angle and the IMU's rate whose torque is
+  limited so that the centre of pressure the pressure sensor will read stays 1 mm inside the
+  sole's side edges. It recovers from sideways pushes the
   built-in feedback cannot (docs/online.md, "A controller that recovers from pushes").
 
 It prints what it saw, the IMU's largest trunk rate among it, when it lets go; it stops early,
@@ -177,9 +178,13 @@ class Recovery:
                 support = side == r["support_foot"]
                 out[joint] = pd(joint, KP_SUPPORT, KD_SUPPORT) if support else pd(joint, KP_SWING[part], KD_SWING[part])
         out["waist_pitch"] = pd("waist_pitch", KP_PITCH, KD_PITCH)
-        # The roll PD's torque, unless the centre of pressure it would give, cop_y + c (tau - tau_last),
-        # passes the edge: then the torque that puts it on the edge.
-        wanted = pd("waist_roll", KP_ROLL, KD_ROLL)
+        # The trunk's roll PD, its rate the IMU's gyro (about the trunk's x axis: the pelvis does not
+        # roll, so it is the waist roll's rate), its torque limited by the pressure sensor: unless the
+        # centre of pressure it would give, cop_y + c (tau - tau_last), passes the edge, then the torque
+        # that puts it on the edge.
+        roll_rate = r["imu"]["rate"][0]
+        wanted = KP_ROLL * (reference["q"]["waist_roll"] - r["q"]["waist_roll"]) + KD_ROLL * (
+            reference["qd"]["waist_roll"] - roll_rate)
         cop_y = r["sole"]["cop"][1]
         predicted = cop_y + COP_PER_ROLL_TORQUE * (wanted - self.roll)
         if abs(predicted) > self.edge:

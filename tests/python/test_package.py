@@ -474,7 +474,8 @@ def by_joint(readings, joints):
     named = lambda values: dict(zip(joints, (float(v) for v in values)))  # noqa: E731
     return {"support_foot": readings["support_foot"], "q": named(readings["q"]), "qd": named(readings["qd"]),
             "reference": {"q": named(readings["reference"]["q"]), "qd": named(readings["reference"]["qd"])},
-            "sole": {"cop": [float(c) for c in readings["sole"]["cop"]]}}
+            "sole": {"cop": [float(c) for c in readings["sole"]["cop"]]},
+            "imu": {"rate": [float(w) for w in readings["imu"]["rate"]]}}
 
 
 @pytest.mark.parametrize("push_at, impulse", [(1.7, 3.8), (1.8, 4.0), (1.8, 4.2)])
