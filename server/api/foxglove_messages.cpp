@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 namespace bopbop::api {
@@ -298,7 +299,8 @@ WalkEvent FoxgloveWriter::gait_taken(const Solution& gait) {
 std::string FoxgloveWriter::event(const WalkEvent& event, const Frame& f) {
   static const char* const kNames[] = {"step",  "push",   "tipping", "reset",    "gait",
                                        "pause", "resume", "control", "mismatch", "noise"};
-  static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2, 2, 3};  // foxglove.LogLevel: info, warning, error
+  static const int kLevels[] = {2, 3, 4, 2, 2, 2, 2, 2, 3, 3};  // foxglove.LogLevel: info, warning, error
+  static_assert(std::size(kNames) == WalkEvent::kKinds && std::size(kLevels) == WalkEvent::kKinds);
   return nlohmann::json{{"timestamp", time_json(f.time)},
                         {"level", kLevels[event.kind]},
                         {"message", event.message},

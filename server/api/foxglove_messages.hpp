@@ -7,6 +7,7 @@
 #include "engine/solution.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -20,6 +21,7 @@ std::uint64_t foxglove_time(double seconds);
 /// Something that happened in the walk, found by comparing a frame with the one before it.
 struct WalkEvent {
   enum Kind { step, push, tipping, reset, gait, pause, resume, control, mismatch, noise } kind = step;
+  static constexpr std::size_t kKinds = noise + 1;  // the tables of names and levels have one entry each
   std::string message;
 };
 

@@ -216,6 +216,7 @@ suite('recordings over REST', () => {
     assert.ok(noise, `a noise event in ${events}`);
     const read = JSON.parse(noise.message.slice(noise.message.indexOf('{')));
     assert.deepEqual([read.cop, read.seed, read.encoder_angle], [0.001, 5, 0]);
+    assert.equal(noise.level, 3);  // foxglove.LogLevel WARNING, as a model error's: the world is not ideal
     const csv = await download(server, 'walk-1', '?format=csv');
     assert.equal(csv.type, 'text/csv');
     const rows = parseCsv(decoder.decode(csv.bytes));
