@@ -295,6 +295,29 @@ describe('the Foxglove endpoint', () => {
     }
   });
 
+  test('a change of body closes the Foxglove clients, and one connecting again is given the new body\'s URDF', async () => {
+    const before = new FoxgloveSession(foxgloveUrl(server));
+    try {
+      await before.subscribe('/robot_description');
+      await until(() => before.received('/robot_description').length, { message: 'the latched URDF' });
+      const changed = await api(server, 'PUT', '/api/body', { parameters: { height: 1.6, mass: 60 } });
+      assert.equal(changed.status, 200, JSON.stringify(changed.body));
+      await before.closed;  // told to go away, as Foxglove reconnects by itself
+      const after = new FoxgloveSession(foxgloveUrl(server));
+      try {
+        await after.subscribe('/robot_description');
+        await until(() => after.received('/robot_description').length, { message: 'the new body\'s URDF' });
+        const urdf = await fetch(`${server.url}api/body/urdf`).then((r) => r.text());
+        assert.equal(after.received('/robot_description')[0].message.data, urdf);
+        assert.match(urdf, /height=1\.6 m mass=60 kg/);
+      } finally {
+        await after.close();
+      }
+    } finally {
+      assert.equal((await api(server, 'PUT', '/api/body', { parameters: {} })).status, 200);
+    }
+  });
+
   test('/bopbop/zmp draws the ZMP, the centre of mass and the support sole, and the pen\'s trail', async () => {
     const state = new StateStream(wsUrl(server));
     await state.opened;
