@@ -27,8 +27,7 @@ ServedBody body_asked(const ApiContext& context, json request) {
 // solved on it. A body that cannot walk it (a foot shorter than the ZMP schedule, hips too wide for
 // the ZMP to stay in the sole) is refused with the reason.
 std::shared_ptr<const Solution> gait_on(const ApiContext& context, const Robot& robot, const json& gait) {
-  const SimStatus status = context.live.status();
-  const GaitParameters asked = gait_from_json(gait, (status.next ? status.next : status.gait)->gait);
+  const GaitParameters asked = gait_from_json(gait, latest_gait(context)->gait);
   validate(asked);  // the gait's own ranges: a bad request (400), whatever the body
   try {
     validate(asked, robot.model.sole);

@@ -13,12 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-// The gait the next change builds on: the one a waiting change ends with, else the walked one.
-std::shared_ptr<const Solution> latest_gait(const ApiContext& context) {
-  const SimStatus status = context.live.status();
-  return status.next ? status.next : status.gait;
-}
-
 void announce(ApiContext& context, const json& message) { context.broadcast.send_event(message.dump()); }
 
 void announce_error(ApiContext& context, const std::string& code, const std::string& message) {
@@ -82,6 +76,11 @@ ApiResponse change_to(ApiContext& context, const Robot& robot, const std::shared
 }
 
 }  // namespace
+
+std::shared_ptr<const Solution> latest_gait(const ApiContext& context) {
+  const SimStatus status = context.live.status();
+  return status.next ? status.next : status.gait;
+}
 
 void get_gait(ApiContext& context, Call& call) { call.respond(raw_json(*context.live.gait_body())); }
 

@@ -177,11 +177,7 @@ void LiveSimulation::apply(Command command, std::string announcement, const Robo
     if (!announcement.empty()) broadcast_.send_event(announcement);
     taken->set_value();
   };
-  {
-    const std::shared_ptr<Walk> walk = this->walk();  // not held while waiting: a change of body drops it
-    check_body(walk->robot, on);
-    walk->director.post(std::move(command));
-  }
+  post(std::move(command), on);  // the walk not held while waiting: a change of body drops it
   if (done.wait_for(kTakeWithin) != std::future_status::ready)
     throw std::runtime_error("the live loop did not take the command within " + std::to_string(kTakeWithin.count()) +
                              " s");
@@ -193,11 +189,7 @@ Snapshot LiveSimulation::snapshot(const Robot* on) {
   command.kind = Command::snapshot;
   command.snapshot_of = std::make_shared<std::promise<Snapshot>>();
   std::future<Snapshot> future = command.snapshot_of->get_future();
-  {
-    const std::shared_ptr<Walk> walk = this->walk();
-    check_body(walk->robot, on);
-    walk->director.post(command);
-  }
+  post(std::move(command), on);
   if (future.wait_for(std::chrono::seconds(1)) != std::future_status::ready)
     throw std::runtime_error("the live loop did not take a snapshot within a second");
   return taken_or_dropped(future);

@@ -28,6 +28,9 @@ void get_openapi(ApiContext& context, Call& call);
 void get_gait(ApiContext& context, Call& call);
 void put_gait(ApiContext& context, Call& call);
 
+/// The gait the next change builds on: the one a waiting change ends with, else the walked one.
+std::shared_ptr<const Solution> latest_gait(const ApiContext& context);
+
 /// A change of the live gait asked for, checked: the gait asked for, the one it builds on, and
 /// whether it starts from a reset.
 struct GaitRequest {

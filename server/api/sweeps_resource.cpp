@@ -66,8 +66,7 @@ GaitParameters gait_over_latest(const ApiContext& context, const json& body) {
   const json gait = body.value("gait", json::object());
   if (!gait.is_object())
     throw invalid("gait", "gait must be an object of gait parameters (a partial one keeps the live gait's)");
-  const SimStatus status = context.live.status();
-  GaitParameters base = gait_from_json(gait, (status.next ? status.next : status.gait)->gait);
+  GaitParameters base = gait_from_json(gait, latest_gait(context)->gait);
   validate(base, context.robot()->model.sole);
   return base;
 }
