@@ -221,8 +221,7 @@ void Director::Impl::restart_sensors() {
 // Before a motion cycle: what the built-in feedback's noisy sensors read wrong, held for the cycle.
 void Director::Impl::sense_for_feedback() {
   if (!feedback_sensors || motion().fallen()) return;
-  const SensorReadings r = feedback_sensors->read(motion());
-  motion().set_sensor_error(SensorError{r.q - motion().q(), r.qd - motion().qd(), r.cop - motion().zmp()});
+  motion().set_sensor_error(feedback_sensors->feedback_error(motion()));
 }
 
 void Director::Impl::take_controller(const Command& c) {

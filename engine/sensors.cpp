@@ -18,20 +18,38 @@ void validate(const SensorNoise& n) {
 
 Sensors::Sensors(const SensorNoise& noise) : noise_(noise), generator_(noise.seed) { validate(noise); }
 
+void Sensors::read_encoders(const MotionCoordinator& motion, VecA& q, VecA& qd) {
+  const double step = noise_.encoder_resolution;
+  for (int j = 0; j < kActuated; ++j) {
+    const double angle = motion.q()[j] + gauss(noise_.encoder_angle);
+    q[j] = step > 0.0 ? step * std::round(angle / step) : angle;  // an encoder counts whole steps
+    qd[j] = motion.qd()[j] + gauss(noise_.encoder_rate);
+  }
+}
+
+Vec2 Sensors::read_cop(const MotionCoordinator& motion) {
+  Vec2 cop = motion.zmp();  // the centre of pressure is the ZMP of the floor's wrench (paper 2.2.1)
+  cop.x() += gauss(noise_.cop);
+  cop.y() += gauss(noise_.cop);
+  return cop;
+}
+
+SensorError Sensors::feedback_error(const MotionCoordinator& motion) {
+  SensorError e;
+  read_encoders(motion, e.q, e.qd);
+  e.q -= motion.q();
+  e.qd -= motion.qd();
+  e.zmp = read_cop(motion) - motion.zmp();
+  return e;
+}
+
 SensorReadings Sensors::read(const MotionCoordinator& motion) {
   SensorReadings r;
   r.time = motion.time();
   r.step = motion.step();
   r.support = motion.support();
-  const double step = noise_.encoder_resolution;
-  for (int j = 0; j < kActuated; ++j) {
-    const double angle = motion.q()[j] + gauss(noise_.encoder_angle);
-    r.q[j] = step > 0.0 ? step * std::round(angle / step) : angle;  // an encoder counts whole steps
-    r.qd[j] = motion.qd()[j] + gauss(noise_.encoder_rate);
-  }
-  r.cop = motion.zmp();  // the centre of pressure is the ZMP of the floor's wrench (paper 2.2.1)
-  r.cop.x() += gauss(noise_.cop);
-  r.cop.y() += gauss(noise_.cop);
+  read_encoders(motion, r.q, r.qd);
+  r.cop = read_cop(motion);
   r.normal_force = motion.floor_wrench()[5] + gauss(noise_.normal_force);
   const Mat3 R = motion.trunk_pose().linear();
   // The IMU's attitude error: a small rotation about the trunk's axes, exp([e]x) with e ~ N(0, sd^2).

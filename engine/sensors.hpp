@@ -57,12 +57,18 @@ class Sensors {
   explicit Sensors(const SensorNoise& noise = {});
   /// Readings of `motion`'s last sample with the noise; each call draws the next numbers.
   SensorReadings read(const MotionCoordinator& motion);
+  /// What the encoders and the sole's pressure read wrong of `motion`'s last sample (the readings
+  /// less the truth), for the built-in feedback, which reads no other sensor: the same numbers as
+  /// read()'s first ones, without the IMU's kinematics.
+  SensorError feedback_error(const MotionCoordinator& motion);
   /// The generator back to the seed: the same walk then reads the same numbers again.
   void restart() { generator_.seed(noise_.seed); }
   const SensorNoise& noise() const { return noise_; }
 
  private:
   double gauss(double sd) { return sd > 0.0 ? sd * normal_(generator_) : 0.0; }
+  void read_encoders(const MotionCoordinator& motion, VecA& q, VecA& qd);  // the first draws of a reading
+  Vec2 read_cop(const MotionCoordinator& motion);                          // the next two
 
   SensorNoise noise_;
   std::mt19937_64 generator_;
