@@ -63,6 +63,24 @@ void BM_DirectorTick(benchmark::State& state) {
 }
 BENCHMARK(BM_DirectorTick)->Unit(benchmark::kMicrosecond);
 
+// The same tick with the built-in feedback reading noisy sensors (Command::set_noise): each motion
+// cycle also reads the seeded encoders and sole pressure, and the first stage is evaluated again
+// with what they read (the sample before was evaluated with the readings before).
+void BM_DirectorTickNoisySensors(benchmark::State& state) {
+  Director d(robot(), gait());
+  SensorNoise noise;
+  noise.encoder_angle = 1e-4;  // rad: small enough to walk on for as long as the benchmark runs
+  noise.encoder_rate = 1e-3;   // rad/s
+  noise.cop = 5e-4;            // m
+  d.post(set_noise_command(&noise));
+  for (auto _ : state) benchmark::DoNotOptimize(d.tick().index);
+  if (d.status().tipping) state.SkipWithError("the walk fell");
+  const ProducerStats s = d.stats();
+  state.counters["motion_us_per_cycle"] = 1e6 * s.motion.cpu_seconds / static_cast<double>(s.motion.cycles);
+  state.SetLabel("display 60, motion 1000, world 100 Hz, noisy sensors");
+}
+BENCHMARK(BM_DirectorTickNoisySensors)->Unit(benchmark::kMicrosecond);
+
 // A tick that builds a frame and runs no module (paused): the mailbox, the Drawer's frame (world
 // pose of every link, ZMP, CoM, pen, powers), the Producer's clocks and the published status.
 // Target <= 20 us.
